@@ -36,12 +36,8 @@ from workflows.search.surface_problem import OutputConstraint, parse_constraint,
 from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.surrogate import (
-    add_feasibility,
-    feasibility_data,
-    load_surfaces,
-    training_data,
-)
+from workflows.steps.refit import refit_with_step
+from workflows.steps.surrogate import load_surfaces
 
 _SEARCH_KEYS = (
     "surrogate",
@@ -357,9 +353,6 @@ class OptimiseStep(Step):
         used = 0  # simulations requested by the refinement (after the first verification)
         converged = False
         if o.refine is not None:
-            spec = ctx.study.step(o.search.surrogate)
-            sopts = spec.options
-            X0, Y0, _ = training_data(ctx, sopts.data, sopts.outputs)
             rng = np.random.default_rng(o.search.seed)
             while True:
                 worst = refinement_error_pct(iterations[-1], surfaces)
@@ -376,15 +369,7 @@ class OptimiseStep(Step):
                 if n_inf:
                     ctx.evaluate(ctx.space.from_unit(infill), step=self.name)
                     used += n_inf
-                added = [r for r in ctx.records(step=self.name) if r.status == "ok"]
-                X = np.vstack([X0] + [ctx.space.as_vector(r.design)[None] for r in added])
-                Y = {n: np.concatenate([Y0[n], [float(r.outputs[n]) for r in added]]) for n in sopts.outputs}
-                X, idx = np.unique(X, axis=0, return_index=True)
-                Y = {n: v[idx] for n, v in Y.items()}
-                had_feasibility = "feasible" in surfaces.surfaces_
-                surfaces = surfaces.refit(X, Y)  # Kriging keeps its trained hyper-parameters
-                if had_feasibility:
-                    add_feasibility(surfaces, *feasibility_data(ctx, (*sopts.data, self.name)))
+                surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
                 res = self._search(surfaces, ctx, seed_offset=len(iterations))
                 iterations.append(self._verify(ctx, surfaces, res.x))
                 used += 1

@@ -1,0 +1,23 @@
+"""Surfaces refitted on the data of their ``surrogate`` step plus the simulations a searching step has
+added (refinement of an optimum, of a Pareto front): the infill loop of docs/search.md."""
+
+from __future__ import annotations
+
+from surrogates.surface_set import SurfaceSet
+from workflows.steps.base import StepContext
+from workflows.steps.surrogate import add_feasibility, feasibility_data, training_data
+
+
+def refit_with_step(
+    ctx: StepContext, surfaces: SurfaceSet, surrogate_step: str, step_name: str
+) -> SurfaceSet:
+    """``surfaces`` (of the study's step ``surrogate_step``) refitted on that step's training data plus
+    the ``ok`` evaluations requested by ``step_name``, each design once. Kriging surfaces keep their
+    trained hyper-parameters (:meth:`SurfaceSet.refit`); a ``feasible`` surface is rebuilt from the
+    same steps' ok / infeasible flags."""
+    data = (*ctx.study.step(surrogate_step).options.data, step_name)
+    X, Y, _ = training_data(ctx, data, tuple(surfaces.methods))
+    refitted = surfaces.refit(X, Y)
+    if "feasible" in surfaces.surfaces_:
+        add_feasibility(refitted, *feasibility_data(ctx, data))
+    return refitted

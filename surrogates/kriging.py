@@ -6,9 +6,18 @@ Multidiscip. Optim. 53 (2016). Hyper-parameters are searched with COBYLA by defa
 did not finish in 10 minutes on 600 x 14 data (issue 6), COBYLA took 5-35 s with the same accuracy.
 Inputs are scaled to the unit cube. One estimator per output (SMT's KRG is single-output here); a 2-D
 ``y`` fits one model per column.
+
+Ill-conditioning: designs that nearly coincide (a trust-region refinement puts its candidates close
+together; KPLS projects 14 inputs onto 2 directions) make the correlation matrix numerically singular
+and SMT stops with "infinite likelihood" (its own advice: increase the nugget). The fit then retries
+with the nugget raised a thousandfold at a time, up to ``max_nugget`` (Gramacy & Lee, "Cases for the
+nugget in modeling computer experiments", Stat. Comput. 22, 2012); the nugget used per column is the
+learned attribute ``nugget_`` and is reported with the surface.
 """
 
 from __future__ import annotations
+
+import inspect
 
 import numpy as np
 
@@ -32,6 +41,7 @@ class KrigingSurface:
         hyper_opt: str = "Cobyla",
         theta0: list[float] | None = None,
         nugget: float | None = None,
+        max_nugget: float = 1e-8,
         n_start: int = 5,
         seed: int = 41,
         lower: np.ndarray | None = None,
@@ -44,25 +54,34 @@ class KrigingSurface:
         self.hyper_opt = hyper_opt
         self.theta0 = theta0
         self.nugget = nugget
+        self.max_nugget = max_nugget
         self.n_start = n_start
         self.seed = seed
         self.lower = lower
         self.upper = upper
 
     def get_params(self) -> dict:
-        keys = ("kind", "n_comp", "corr", "poly", "hyper_opt", "theta0", "nugget", "n_start", "seed",
-                "lower", "upper")
+        keys = ("kind", "n_comp", "corr", "poly", "hyper_opt", "theta0", "nugget", "max_nugget", "n_start",
+                "seed", "lower", "upper")
         return {k: getattr(self, k) for k in keys}
 
-    def _model(self, theta0: list[float] | None, hyper_opt: str):
+    def __setstate__(self, state: dict) -> None:
+        """Unpickle; a surface saved by an earlier version gets the defaults of options added since."""
+        params = inspect.signature(type(self).__init__).parameters.values()
+        defaults = {p.name: p.default for p in params if p.default is not inspect.Parameter.empty}
+        self.__dict__.update({**defaults, **state})
+        if "theta_" in state and "nugget_" not in state:
+            self.nugget_ = [state.get("nugget")] * len(state["theta_"])
+
+    def _model(self, theta0: list[float] | None, hyper_opt: str, nugget: float | None = None):
         from smt.surrogate_models import KPLS, KRG
 
         opts = dict(corr=self.corr, poly=self.poly, hyper_opt=hyper_opt, print_global=False,
                     n_start=self.n_start, seed=self.seed)
         if theta0 is not None:
             opts["theta0"] = list(theta0)
-        if self.nugget is not None:
-            opts["nugget"] = self.nugget
+        if nugget is not None:
+            opts["nugget"] = float(nugget)
         if self.kind == "KRG":
             return KRG(**opts)
         if self.kind == "KPLS":
@@ -80,13 +99,33 @@ class KrigingSurface:
         y2 = y.reshape(len(y), -1)
         self.models_ = []
         self.theta_ = []
+        self.nugget_ = []
         for j in range(y2.shape[1]):
-            model = self._model(self.theta0, self.hyper_opt)
-            model.set_training_values(self.X_unit_, y2[:, j])
-            model.train()
+            model, nugget = self._train(self.X_unit_, y2[:, j], self.theta0, self.hyper_opt, self.nugget)
             self.models_.append(model)
+            self.nugget_.append(nugget)
             self.theta_.append(np.asarray(model.optimal_theta, dtype=float).tolist())
         return self
+
+    def _train(self, X_unit: np.ndarray, y: np.ndarray, theta0, hyper_opt: str, nugget: float | None):
+        """A trained SMT model and the nugget it needed: ``nugget`` (SMT's default when None), raised
+        a thousandfold per failure up to ``max_nugget`` (see the module docstring)."""
+        value = nugget
+        while True:
+            model = self._model(theta0, hyper_opt, value)
+            model.set_training_values(X_unit, y)
+            try:
+                model.train()
+                return model, float(model.options["nugget"])
+            except (RuntimeError, np.linalg.LinAlgError, ValueError) as error:
+                current = float(model.options["nugget"])
+                if current * 1e3 > self.max_nugget * (1 + 1e-9):
+                    raise RuntimeError(
+                        f"Kriging fit failed with nugget up to {current:.3g} "
+                        f"(max_nugget {self.max_nugget:g}): "
+                        f"{error}"
+                    ) from error
+                value = current * 1e3
 
     def predict(self, X: np.ndarray) -> np.ndarray:
         """Kriging mean at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``."""
@@ -106,8 +145,6 @@ class KrigingSurface:
         for i in idx:
             keep = np.arange(n) != i
             for j, theta in enumerate(self.theta_):
-                model = self._model(theta, "NoOp")
-                model.set_training_values(self.X_unit_[keep], y2[keep, j])
-                model.train()
+                model, _ = self._train(self.X_unit_[keep], y2[keep, j], theta, "NoOp", self.nugget_[j])
                 out[i, j] = model.predict_values(self.X_unit_[i : i + 1]).ravel()[0]
         return out.reshape(self.y_.shape)

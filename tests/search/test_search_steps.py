@@ -181,6 +181,33 @@ def test_refinement_reaches_rsm_error_threshold(tmp_path):
     assert o["simulated"]["f"] == pytest.approx(0.397887, rel=0.01)  # Branin's global minimum
 
 
+@pytest.mark.parametrize("strategy", ["trust_region", "global"])
+def test_refinement_strategies_on_a_poor_surface(tmp_path, strategy):
+    """A 10-sample DOE gives a poor Branin surface; either refinement reaches the threshold within its
+    budget at one of Branin's three global minima (0.397887)."""
+    text = BRANIN.replace("samples: 30", "samples: 10").replace(
+        "refine: {max_error_pct: 0.5, budget: 25}", f"refine: {{budget: 40, strategy: {strategy}}}"
+    )
+    path = write(tmp_path, text)
+    summary = run_pipeline(load_study(path), tmp_path / "r", RunOptions(jobs=1, quiet=True, progress=False))
+    o = summary["steps"]["opt"]
+    ref = o["refinement"]
+    assert ref["strategy"] == strategy and ref["extra_simulations"] <= 40
+    assert ref["converged"] and abs(o["rsm_error_pct"]["f"]) <= 0.5
+    assert o["simulated"]["f"] == pytest.approx(0.397887, rel=0.01)
+    if strategy == "trust_region":
+        # the reported optimum is within the threshold of the best simulated candidate; accepted
+        # centres improve monotonically
+        best = min(it["simulated_objective"] for it in ref["iterations"])
+        assert best <= o["simulated"]["f"] <= best * 1.005
+        accepted = [it["simulated_objective"] for it in ref["iterations"] if it["trust_region"]["accepted"]]
+        assert accepted == sorted(accepted, reverse=True) and len(set(accepted)) == len(accepted)
+        for before, after in zip(ref["iterations"][1:], ref["iterations"][2:], strict=False):
+            ratio, radius = before["trust_region"]["ratio"], before["trust_region"]["radius"]
+            if ratio is not None and ratio < 0.25:
+                assert after["trust_region"]["radius"] == pytest.approx(radius / 2)
+
+
 @pytest.mark.parametrize(
     "line, key",
     [
@@ -195,6 +222,14 @@ def test_refinement_reaches_rsm_error_threshold(tmp_path):
         ),
         ("- {name: o, step: optimise, surrogate: doe, objective: f}", "pipeline.o.surrogate"),
         ("- {name: o, step: optimise, surrogate: rsm, objective: f, colour: red}", "pipeline.o.colour"),
+        (
+            "- {name: o, step: optimise, surrogate: rsm, objective: f, refine: {strategy: newton}}",
+            "pipeline.o.refine.strategy",
+        ),
+        (
+            "- {name: o, step: optimise, surrogate: rsm, objective: f, refine: {trust_radius: 0}}",
+            "pipeline.o.refine.trust_radius",
+        ),
         ("- {name: o, step: pareto, surrogate: rsm, objectives: [f]}", "pipeline.o.objectives"),
         ("- {name: o, step: pareto_model, pareto: rsm}", "pipeline.o.pareto"),
         ("- {name: o, step: select, pareto_model: rsm, trade: 0.5}", "pipeline.o.pareto_model"),

@@ -51,7 +51,8 @@ _SEARCH_KEYS = (
     "sqp_tol",
 )
 _KEYS = (*_SEARCH_KEYS, "objective", "sense", "refine")
-_REFINE_KEYS = ("max_error_pct", "budget", "infill", "radius")
+_REFINE_KEYS = ("max_error_pct", "budget", "infill", "radius", "strategy", "trust_radius")
+_STRATEGIES = ("trust_region", "global")
 
 
 @dataclass(frozen=True)
@@ -81,10 +82,16 @@ class SearchSettings:
 
 @dataclass(frozen=True)
 class Refinement:
+    """``strategy``: ``trust_region`` (search a box of half-width ``trust_radius`` around the best
+    simulated design, resized by the ratio of simulated to predicted improvement) or ``global`` (search
+    the whole space again after each refit)."""
+
     max_error_pct: float = 0.5
     budget: int = 20
     infill: int = 4
     radius: float = 0.05
+    strategy: str = "trust_region"
+    trust_radius: float = 0.2
 
 
 @dataclass(frozen=True)
@@ -250,6 +257,8 @@ class OptimiseStep(Step):
                 "budget": (lambda v: _int(v) and v >= 1, "a positive integer"),
                 "infill": (lambda v: _int(v) and v >= 0, "a non-negative integer"),
                 "radius": (lambda v: _num(v) and 0 < v <= 0.5, "a number in (0, 0.5]"),
+                "strategy": (lambda v: v in _STRATEGIES, " or ".join(_STRATEGIES)),
+                "trust_radius": (lambda v: _num(v) and 0 < v <= 0.5, "a number in (0, 0.5]"),
             }
             vals = {}
             for key, (ok, expected) in checks.items():
@@ -270,11 +279,11 @@ class OptimiseStep(Step):
         return OptimiseOptions(search, objective, sense, refine)
 
     # -------------------------------------------------------------------------------------------------
-    def _search(self, surfaces, ctx: StepContext, seed_offset: int = 0):
+    def _search(self, surfaces, ctx: StepContext, seed_offset: int = 0, box=None):
+        """Hybrid search on ``surfaces`` over the design space, or over ``box`` (lower, upper)."""
         o: OptimiseOptions = self.options
-        problem = surface_problem(
-            surfaces, ctx.space.lower, ctx.space.upper, [o.objective], [o.sense], o.search.constraints
-        )
+        lower, upper = box if box is not None else (ctx.space.lower, ctx.space.upper)
+        problem = surface_problem(surfaces, lower, upper, [o.objective], [o.sense], o.search.constraints)
         return hybrid_minimize(problem, sae=o.search.sae(seed_offset), sqp_tol=o.search.sqp_tol)
 
     def _verify(self, ctx: StepContext, surfaces, x: np.ndarray) -> dict[str, Any]:
@@ -304,7 +313,7 @@ class OptimiseStep(Step):
             ctx.save_artifact(self.name, saved, inputs_hash=digest)
         else:
             ctx.log(f"{self.name}: search unchanged, reused")
-        final = saved["iterations"][-1]
+        final = saved["iterations"][saved.get("optimum_iteration", -1)]
         baseline = baseline_outputs(ctx, self.name)
         names = list(final["predicted"])
         entry = {
@@ -327,6 +336,8 @@ class OptimiseStep(Step):
             entry["refinement"] = {
                 "max_error_pct": o.refine.max_error_pct,
                 "budget": o.refine.budget,
+                "strategy": o.refine.strategy,
+                "optimum_iteration": saved.get("optimum_iteration", len(saved["iterations"]) - 1),
                 "extra_simulations": saved["extra_simulations"],
                 "best_simulated": best_simulated(saved["iterations"], o.objective, o.sense),
                 "converged": saved["refine_converged"],
@@ -336,11 +347,125 @@ class OptimiseStep(Step):
                         "rsm_error_pct": it["rsm_error_pct"],
                         "criterion_pct": _finite(it.get("refinement_error_pct")),
                         "simulated_objective": (it["simulated"] or {}).get(o.objective),
+                        "trust_region": it.get("trust_region"),
                     }
                     for it in saved["iterations"]
                 ],
             }
         return entry
+
+    def _infill(self, ctx: StepContext, rng, x: np.ndarray, n: int, radius: float) -> int:
+        """Simulate ``n`` random designs within ``radius`` (unit cube, per variable) of ``x``."""
+        if n <= 0:
+            return 0
+        u = ctx.space.to_unit(x[None])[0]
+        infill = np.clip(u + rng.uniform(-radius, radius, (n, u.size)), 0, 1)
+        ctx.evaluate(ctx.space.from_unit(infill), step=self.name)
+        return n
+
+    def _refine_global(self, ctx: StepContext, surfaces, res, iterations) -> tuple[int, bool, Any]:
+        """Refinement by global re-search: infill around the last optimum, refit, search the whole
+        space again; until the RSM error at the last verified optimum is within the threshold."""
+        o: OptimiseOptions = self.options
+        r = o.refine
+        rng = np.random.default_rng(o.search.seed)
+        used = 0
+        while True:
+            worst = refinement_error_pct(iterations[-1], surfaces)
+            iterations[-1]["refinement_error_pct"] = worst
+            if worst <= r.max_error_pct:
+                return used, True, res
+            if used >= r.budget:
+                return used, False, res
+            used += self._infill(ctx, rng, res.x, min(r.infill, r.budget - used - 1), r.radius)
+            surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
+            res = self._search(surfaces, ctx, seed_offset=len(iterations))
+            iterations.append(self._verify(ctx, surfaces, res.x))
+            used += 1
+            errors = iterations[-1]["rsm_error_pct"]
+            ctx.log(f"{self.name}: refinement {len(iterations) - 1}: RSM errors {errors}")
+
+    def _merit(self, iteration: Mapping[str, Any]) -> float:
+        """The simulated objective to minimise (negated when maximised); infinite when the design failed
+        or violates a constraint in simulation."""
+        o: OptimiseOptions = self.options
+        sim = iteration.get("simulated")
+        if not sim:
+            return float("inf")
+        for c in o.search.constraints:
+            value = sim.get(c.output, 1.0 if c.output == "feasible" else float("nan"))
+            if not np.isfinite(value) or (value > c.limit if c.op == "<=" else value < c.limit):
+                return float("inf")
+        value = float(sim[o.objective])
+        return -value if o.sense == "maximise" else value
+
+    def _refine_trust_region(self, ctx: StepContext, surfaces, res, iterations) -> tuple[int, bool, int, Any]:
+        """Trust-region refinement (Alexandrov, Dennis, Lewis & Torczon, "A trust-region framework for
+        managing the use of approximation models in optimization", Struct. Optim. 15, 1998): the best
+        simulated design so far is the centre; the surfaces, refitted on every simulation, are searched
+        in a box of half-width ``radius`` (unit cube) around it; the candidate is simulated and
+        accepted as the new centre when its simulated objective is better. The ratio ``rho`` of
+        simulated to predicted improvement resizes the box (``rho < 0.25``: halve; ``rho > 0.75`` with
+        the candidate on the box's edge: double, at most 0.5). Converged when a candidate's RSM error
+        is within the threshold and its simulated objective is better than the centre's, or worse by
+        less than the same threshold (the surfaces are right where their optimum is and agree with the
+        best simulation): that candidate is the optimum. Stopped unconverged when the budget is spent
+        or the box is below 1e-3; the optimum is then the centre (the best simulated design)."""
+        o: OptimiseOptions = self.options
+        r = o.refine
+        rng = np.random.default_rng(o.search.seed)
+        sign = -1.0 if o.sense == "maximise" else 1.0
+        centre, radius, used = 0, r.trust_radius, 0
+        iterations[0]["refinement_error_pct"] = refinement_error_pct(iterations[0], surfaces)
+        iterations[0]["trust_region"] = {"radius": None, "ratio": None, "accepted": True}
+        first = iterations[0]
+        if np.isfinite(self._merit(first)) and first["refinement_error_pct"] <= r.max_error_pct:
+            return used, True, 0, res
+        while True:
+            c = iterations[centre]
+            if used >= r.budget or radius < 1e-3:
+                return used, False, centre, res
+            xc = ctx.space.as_vector(c["design"])
+            used += self._infill(ctx, rng, xc, min(r.infill, r.budget - used - 1), min(r.radius, radius))
+            surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
+            uc = ctx.space.to_unit(xc[None])[0]
+            box = (
+                ctx.space.from_unit(np.clip(uc - radius, 0.0, 1.0)[None])[0],
+                ctx.space.from_unit(np.clip(uc + radius, 0.0, 1.0)[None])[0],
+            )
+            res = self._search(surfaces, ctx, seed_offset=len(iterations), box=box)
+            predicted_centre = float(surfaces.predict(xc[None])[o.objective][0])
+            it = self._verify(ctx, surfaces, res.x)
+            used += 1
+            it["refinement_error_pct"] = refinement_error_pct(it, surfaces)
+            predicted_gain = sign * (predicted_centre - it["predicted"][o.objective])
+            actual_gain = self._merit(c) - self._merit(it)
+            if not np.isfinite(actual_gain):
+                ratio = -np.inf
+            elif predicted_gain > 0:
+                ratio = actual_gain / predicted_gain
+            else:
+                ratio = np.inf if actual_gain > 0 else -np.inf
+            step = float(np.max(np.abs(ctx.space.to_unit(res.x[None])[0] - uc)))
+            accepted = bool(actual_gain > 0)
+            it["trust_region"] = {"radius": radius, "ratio": _finite(float(ratio)), "accepted": accepted}
+            if ratio < 0.25:
+                radius *= 0.5
+            elif ratio > 0.75 and step >= 0.9 * radius:
+                radius = min(2.0 * radius, 0.5)
+            iterations.append(it)
+            tolerance = r.max_error_pct / 100.0 * abs(self._merit(c))
+            agrees = np.isfinite(self._merit(it)) and self._merit(it) <= self._merit(c) + tolerance
+            if accepted:
+                centre = len(iterations) - 1
+            ctx.log(
+                f"{self.name}: trust region {len(iterations) - 1}: radius {it['trust_region']['radius']:.3g},"
+                f" "
+                f"simulated {o.objective} {(it['simulated'] or {}).get(o.objective)}, "
+                f"{'accepted' if accepted else 'rejected'}, criterion {it['refinement_error_pct']:.3g} %"
+            )
+            if agrees and it["refinement_error_pct"] <= r.max_error_pct:
+                return used, True, len(iterations) - 1, res
 
     def _compute(self, ctx: StepContext, surfaces) -> dict[str, Any]:
         o: OptimiseOptions = self.options
@@ -350,35 +475,15 @@ class OptimiseStep(Step):
             f"{self.name}: {o.objective} optimum predicted {iterations[-1]['predicted'][o.objective]:.6g}, "
             f"simulated {(iterations[-1]['simulated'] or {}).get(o.objective)}"
         )
-        used = 0  # simulations requested by the refinement (after the first verification)
-        converged = False
-        if o.refine is not None:
-            rng = np.random.default_rng(o.search.seed)
-            while True:
-                worst = refinement_error_pct(iterations[-1], surfaces)
-                iterations[-1]["refinement_error_pct"] = worst
-                if worst <= o.refine.max_error_pct:
-                    converged = True
-                    break
-                if used >= o.refine.budget:
-                    break
-                x = res.x
-                n_inf = max(0, min(o.refine.infill, o.refine.budget - used - 1))  # one left to verify
-                u = ctx.space.to_unit(x[None])[0]
-                infill = np.clip(u + rng.uniform(-o.refine.radius, o.refine.radius, (n_inf, u.size)), 0, 1)
-                if n_inf:
-                    ctx.evaluate(ctx.space.from_unit(infill), step=self.name)
-                    used += n_inf
-                surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
-                res = self._search(surfaces, ctx, seed_offset=len(iterations))
-                iterations.append(self._verify(ctx, surfaces, res.x))
-                used += 1
-                ctx.log(
-                    f"{self.name}: refinement {len(iterations) - 1}: "
-                    f"RSM errors {iterations[-1]['rsm_error_pct']}"
-                )
+        used, converged, optimum = 0, False, 0
+        if o.refine is not None and o.refine.strategy == "global":
+            used, converged, res = self._refine_global(ctx, surfaces, res, iterations)
+            optimum = len(iterations) - 1
+        elif o.refine is not None:
+            used, converged, optimum, res = self._refine_trust_region(ctx, surfaces, res, iterations)
         return {
             "iterations": iterations,
+            "optimum_iteration": optimum,
             "extra_simulations": used,
             "refine_converged": converged,
             "search": {

@@ -49,7 +49,9 @@ _KEYS = (
     "strong_correlation",
 )
 _RBF_KEYS = ("kernel", "epsilon", "degree", "smoothing")
-_KRIGING_KEYS = ("kind", "n_comp", "corr", "poly", "hyper_opt", "nugget", "n_start", "seed", "theta0")
+_KRIGING_KEYS = (
+    "kind", "n_comp", "corr", "poly", "hyper_opt", "nugget", "max_nugget", "n_start", "seed", "theta0"
+)
 
 
 @dataclass(frozen=True)
@@ -154,6 +156,9 @@ def parse_surrogate_options(raw: Mapping[str, Any], where: OptionContext) -> Sur
             raise InputError(f, f"{k}.kriging.{key}", f"one of {', '.join(_KRIGING_KEYS)}", got=key)
     if kriging.get("hyper_opt", "Cobyla") not in ("Cobyla", "TNC", "NoOp"):
         raise InputError(f, f"{k}.kriging.hyper_opt", "Cobyla, TNC or NoOp", got=kriging["hyper_opt"])
+    for key in ("nugget", "max_nugget"):
+        if key in kriging and (not _number(kriging[key]) or not 0 < kriging[key] < 1):
+            raise InputError(f, f"{k}.kriging.{key}", "a number in (0, 1)", got=kriging[key])
     if kriging.get("kind", "KRG") not in ("KRG", "KPLS"):
         raise InputError(f, f"{k}.kriging.kind", "KRG or KPLS", got=kriging["kind"])
     validation = raw.get("validation", "loo")
@@ -323,7 +328,15 @@ class SurrogateStep(Step):
             "n_train": int(len(X)),
             "excluded": excluded,
             "outputs": {
-                name: {"method": surfaces.methods[name], "validation": saved["quality"].get(name)}
+                name: {
+                    "method": surfaces.methods[name],
+                    "validation": saved["quality"].get(name),
+                    **(
+                        {"nugget": surfaces.surfaces_[name].nugget_[0]}
+                        if hasattr(surfaces.surfaces_[name], "nugget_")
+                        else {}
+                    ),
+                }
                 for name in o.outputs
             },
             "correlation": saved["correlation"],

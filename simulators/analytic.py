@@ -15,6 +15,11 @@ Problems (``adapter.config.problem``), with the references that define them:
 - ``zdt1``: bi-objective ZDT1, n-D (default 14), x in [0, 1]^n: f1 = x1, g = 1 + 9 mean(x2..xn),
   f2 = g (1 - sqrt(f1 / g)); Pareto front f2 = 1 - sqrt(f1) for x2..xn = 0 (Zitzler, Deb & Thiele,
   Evolutionary Computation 8(2), 2000).
+- ``bisphere``: bi-objective, n-D (default 14), x in [0, 1]^n: two spheres centred on the corner 0 and
+  on the vertex e1 = (1, 0, ..., 0), f1 = 1 + |x|^2, f2 = 1 + |x - e1|^2 (Schaffer's problem,
+  Schaffer 1985, in n dimensions and shifted by 1 so that relative errors are defined). Pareto set: the
+  edge x1 = t in [0, 1], x2..xn = 0 (a corner region of the cube, where a Latin hypercube has few
+  points); Pareto front sqrt(f1 - 1) + sqrt(f2 - 1) = 1, f1 in [1, 2].
 - ``branin_partial``: Branin, but ``evaluate`` raises ``ValueError`` where x1 + x2 > 15 (a simulator
   that fails on part of its domain).
 
@@ -37,7 +42,7 @@ from simulators.adapter import Adapter, Evaluation, Port
 from simulators.errors import InputError
 
 _N_DEFAULT = 14
-_PROBLEMS = ("branin", "sphere", "rosenbrock", "rastrigin", "zdt1", "branin_partial")
+_PROBLEMS = ("branin", "sphere", "rosenbrock", "rastrigin", "zdt1", "bisphere", "branin_partial")
 _CONFIG_KEYS = {"problem", "dimension", "work_s", "numpy_work"}
 
 
@@ -101,6 +106,7 @@ class AnalyticAdapter(Adapter):
             "rosenbrock": (-2.0, 2.0),
             "rastrigin": (-5.12, 5.12),
             "zdt1": (0.0, 1.0),
+            "bisphere": (0.0, 1.0),
         }[self.problem]
         return {f"x{i}": box for i in range(1, n + 1)}
 
@@ -109,7 +115,7 @@ class AnalyticAdapter(Adapter):
         return {name: Port(name, "-", f"in [{lo:g}, {hi:g}]") for name, (lo, hi) in self.domain().items()}
 
     def outputs(self) -> dict[str, Port]:
-        names = ["f1", "f2"] if self.problem == "zdt1" else ["f"]
+        names = ["f1", "f2"] if self.problem in ("zdt1", "bisphere") else ["f"]
         ports = {name: Port(name, "-", f"{self.problem} objective") for name in names}
         ports["feasible"] = Port("feasible", "-", "1.0 (every design is feasible)")
         return ports
@@ -141,6 +147,10 @@ class AnalyticAdapter(Adapter):
             out = {"f": float(np.sum(100.0 * (x[1:] - x[:-1] ** 2) ** 2 + (1.0 - x[:-1]) ** 2))}
         elif problem == "rastrigin":
             out = {"f": float(10.0 * x.size + np.sum(x**2 - 10.0 * np.cos(2.0 * np.pi * x)))}
+        elif problem == "bisphere":
+            e1 = np.zeros_like(x)
+            e1[0] = 1.0
+            out = {"f1": 1.0 + float(np.sum(x**2)), "f2": 1.0 + float(np.sum((x - e1) ** 2))}
         else:  # zdt1
             f1 = x[0]
             g = 1.0 + 9.0 * float(np.mean(x[1:]))

@@ -13,6 +13,9 @@ generating the Pareto surface in nonlinear multicriteria optimization problems",
    ``max t  s.t.  Phi beta + t n = Fbar(x),  g(x) <= 0,  bounds`` with SLSQP, started from the previous
    subproblem's solution (a continuation along the front); failures are retried from the nearest
    solution found so far and reported as infeasible when they still fail.
+   A warm start (``solve(..., warm_start=earlier_result)``, e.g. after the surfaces were refitted)
+   re-minimises the earlier anchors locally (SLSQP, no new hybrid search) before their polish and tries
+   each subproblem first from the earlier solution of the same weight vector.
 4. Points dominated by another solution (NBI can land on non-convex parts of the boundary that are
    not Pareto optimal) are filtered out and reported.
 """
@@ -119,9 +122,16 @@ class NBI:
         self.feasibility_tol = feasibility_tol
 
     # -- anchors ---------------------------------------------------------------------------
-    def _anchor(self, problem: Problem, i: int, x0: np.ndarray | None) -> np.ndarray:
+    def _anchor(self, problem: Problem, i: int, x0: np.ndarray | None, local: bool = False) -> np.ndarray:
+        from workflows.search.sqp import slsqp
+
         if x0 is None:
             x0 = hybrid_minimize(problem.single(i), sae=self.anchor_sae).x
+        elif local:  # warm start: the earlier anchor re-minimised on this problem
+            single = problem.single(i)
+            res = slsqp(single, np.asarray(x0), tol=1e-9, max_restarts=2, feasibility_tol=1e-7)
+            if res.feasible and res.f <= single.evaluate(np.asarray(x0)[None])[0][0, 0]:
+                x0 = res.x
         k = problem.evaluate(x0[None])[0].shape[1]
         if k == 1:
             return np.asarray(x0)
@@ -143,8 +153,6 @@ class NBI:
             f, g = problem.evaluate(X)
             return np.column_stack([(f[:, i] - limit) / scale[i], g]) if g.shape[1] else ((f[:, i] - limit)
                                                                                         / scale[i])[:, None]
-
-        from workflows.search.sqp import slsqp
 
         lex = Problem(problem.lower, problem.upper, obj, cons, n_constr=1 + problem.n_constr)
         polished = slsqp(lex, x0, tol=1e-9, max_restarts=1, feasibility_tol=1e-7)
@@ -183,13 +191,34 @@ class NBI:
         ok = eq_res <= self.eq_tol and cv <= self.feasibility_tol
         return z[:n], float(z[n]), ok, f"{res.message}; equality residual {eq_res:.2e}, violation {cv:.2e}"
 
-    def solve(self, problem: Problem, anchors_x: list[np.ndarray] | None = None) -> NBIResult:
+    @staticmethod
+    def _t_at(problem, phi, normal, utopia, span, beta, u) -> float:
+        """The distance ``t`` along the quasi-normal that best satisfies the NBI equality at design
+        ``u`` (least squares): the start value of ``t`` for a warm-started subproblem."""
+        fbar = (problem.evaluate(problem.from_unit(np.asarray(u)[None]))[0][0] - utopia) / span
+        return float(normal @ (fbar - phi @ beta) / max(float(normal @ normal), 1e-300))
+
+    def solve(self, problem: Problem, anchors_x: list[np.ndarray] | None = None,
+              warm_start: NBIResult | None = None) -> NBIResult:
         """The Pareto front of the objectives of ``problem``. ``anchors_x`` (design units), if given,
-        start the anchor polish instead of new hybrid searches."""
+        start the anchor polish instead of new hybrid searches. ``warm_start``: an earlier result of
+        the same ``n_points`` on a nearby problem (the same objectives on refitted surfaces): its
+        anchors are re-minimised locally and polished (no hybrid search), and each subproblem is tried
+        first from the earlier solution of its weight vector."""
         F_probe, _ = problem.evaluate(problem.from_unit(np.full((1, problem.n_var), 0.5)))
         k = F_probe.shape[1]
-        ax = np.array([self._anchor(problem, i, None if anchors_x is None else np.asarray(anchors_x[i]))
-                       for i in range(k)])
+        betas = lattice_for(k, self.n_points)
+        warm_u: dict[tuple[float, ...], np.ndarray] = {}
+        if warm_start is not None:
+            if len(warm_start.points) != len(betas):
+                raise ValueError(
+                    f"a warm start needs a result of {len(betas)} subproblems, got {len(warm_start.points)}"
+                )
+            anchors_x = list(warm_start.anchors_x)
+            warm_u = {tuple(np.round(p.beta, 12)): problem.to_unit(p.x) for p in warm_start.points}
+        local = warm_start is not None
+        ax = np.array([self._anchor(problem, i, None if anchors_x is None else np.asarray(anchors_x[i]),
+                                    local) for i in range(k)])
         af, ag = problem.evaluate(ax)
         utopia = af.diagonal().copy()
         nadir = af.max(axis=0)
@@ -197,7 +226,6 @@ class NBI:
         phi = ((af - utopia) / span).T                       # column i: Fbar(x_i*)
         normal = -phi @ np.ones(k)
         result = NBIResult(anchors_x=ax, anchors_f=af, utopia=utopia, nadir=nadir)
-        betas = lattice_for(k, self.n_points)
         solved_u, solved_t = [], []
         anchor_u = problem.to_unit(ax)
         for b in betas:
@@ -209,6 +237,9 @@ class NBI:
                 solved_t.append(0.0)
                 continue
             starts = [(solved_u[-1], solved_t[-1])] if solved_u else []
+            warm = warm_u.get(tuple(np.round(b, 12)))
+            if warm is not None:  # the earlier solution of this weight vector first
+                starts.insert(0, (warm, self._t_at(problem, phi, normal, utopia, span, b, warm)))
             weights_start = (b @ anchor_u, 0.0)
             starts.append(weights_start)
             best = None

@@ -8,10 +8,25 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 ``anchors_from_optima`` (default true): start the anchors from the verified designs of earlier
 ``optimise`` steps of the same objectives instead of new hybrid searches.
 
+``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
+all, outputs: [...]}``: the infill loop of docs/search.md on the front. Each round simulates
+``per_round`` front points (evenly spread, both ends included; ``all``: every point of the front;
+default: ``verify``);
+while the largest RSM error (Eq. 7.3; where a simulated value is 0, in percent of the output's range
+over the training data) over those points and the ``outputs`` (default: every fitted output) exceeds
+``max_error_pct``, the surfaces are refitted on their surrogate step's data plus every simulation of
+this step, and NBI is solved again, warm-started from the previous front. It stops when the simulated
+points are within the threshold (``converged``) or when ``budget`` simulations beyond the first
+round are spent (a last round is cut to the budget left). The reported front is the last one verified
+(its points simulated in the last round); the surfaces it was solved on are saved with it and used by
+the ``pareto_model`` step.
+
 Summary entry: the anchors, utopia and nadir; per Pareto point its trade position, design, predicted
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error
 (Eq. 7.3); the infeasible subproblems (with SLSQP's message) and the number of dominated points
-filtered; the spacing coefficient of variation of the front.
+filtered; the spacing coefficient of variation of the front. With ``refine``: ``refinement`` with
+the options, per round the front size, the points simulated, the largest and the RMS RSM error over
+them (criterion outputs) and the simulations added, the extra simulations and ``converged``.
 """
 
 from __future__ import annotations
@@ -36,12 +51,26 @@ from workflows.steps.optimise import (
     options_hash,
     parse_search_settings,
     record_entry,
+    refinement_error_pct,
     simulated_outputs,
     unknown_keys,
 )
+from workflows.steps.refit import refit_with_step
 from workflows.steps.surrogate import load_surfaces
 
-_KEYS = (*_SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima")
+_KEYS = (*_SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine")
+_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs")
+
+
+@dataclass(frozen=True)
+class FrontRefinement:
+    """Options of the front's refinement loop (module docstring); ``per_round`` None: every point of
+    the front (``all``); ``outputs`` None: every fitted output."""
+
+    max_error_pct: float = 0.5
+    budget: int = 60
+    per_round: int | None = None
+    outputs: tuple[str, ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -52,6 +81,7 @@ class ParetoOptions:
     points: int = 21
     verify: int = 5
     anchors_from_optima: bool = True
+    refine: FrontRefinement | None = None
 
 
 def verified_indices(n: int, k: int) -> list[int]:
@@ -90,7 +120,8 @@ class ParetoStep(Step):
         from_optima = raw.get("anchors_from_optima", True)
         if not isinstance(from_optima, bool):
             raise InputError(where.file, f"{where.key}.anchors_from_optima", "true or false", got=from_optima)
-        return ParetoOptions(search, names, senses, points, verify, from_optima)
+        refine = parse_front_refinement(raw.get("refine", False), where, verify)
+        return ParetoOptions(search, names, senses, points, verify, from_optima, refine)
 
     def run(self, ctx: StepContext) -> dict[str, Any]:
         o: ParetoOptions = self.options
@@ -100,50 +131,28 @@ class ParetoStep(Step):
         require_fitted(
             ctx, surfaces, [c.output for c in o.search.constraints], f"{key}.constraints", o.search.surrogate
         )
+        if o.refine is not None and o.refine.outputs is not None:
+            require_fitted(ctx, surfaces, o.refine.outputs, f"{key}.refine.outputs", o.search.surrogate)
         starts = anchor_starts(ctx, o) if o.anchors_from_optima else None
         digest = options_hash(surf_hash, repr(o), starts)
         saved = ctx.load_artifact(self.name, inputs_hash=digest)
         if saved is None:
-            problem = surface_problem(
-                surfaces, ctx.space.lower, ctx.space.upper, o.objectives, o.senses, o.search.constraints
-            )
             if starts is not None:
                 ctx.log(f"{self.name}: anchors start from the verified optima of {', '.join(starts)}")
             anchors_x = None if starts is None else [ctx.space.as_vector(d) for d in starts.values()]
-            result = NBI(n_points=o.points, anchor_sae=o.search.sae()).solve(problem, anchors_x=anchors_x)
-            sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
-            X = result.X
-            predicted = surfaces.predict(X)
-            saved = {
-                "X": X,
-                "F": result.F * sign,
-                "predicted": {k: v.tolist() for k, v in predicted.items()},
-                "anchors": {
-                    "designs": result.anchors_x.tolist(),
-                    "objectives": (result.anchors_f * sign).tolist(),
-                },
-                "utopia": (result.utopia * sign).tolist(),
-                "nadir": (result.nadir * sign).tolist(),
-                "spacing_cv": spacing_cv(result.F, result.utopia, result.nadir)
-                if len(o.objectives) == 2 and len(X) > 2
-                else None,
-                "infeasible": [
-                    {"beta": list(p.beta), "message": p.message}
-                    for p in result.points
-                    if p.status == "infeasible"
-                ],
-                "dominated": sum(p.status == "dominated" for p in result.points),
-                "subproblems": len(result.points),
-            }
+            result = self._solve(ctx, surfaces, anchors_x=anchors_x)
+            saved = self._front(surfaces, result)
+            if o.refine is not None:
+                saved = self._refine(ctx, surfaces, result, saved)
             ctx.save_artifact(self.name, saved, inputs_hash=digest)
             ctx.log(
-                f"{self.name}: {len(X)} Pareto points, {len(saved['infeasible'])} infeasible subproblems, "
-                f"{saved['dominated']} dominated"
+                f"{self.name}: {len(saved['X'])} Pareto points, {len(saved['infeasible'])} infeasible "
+                f"subproblems, {saved['dominated']} dominated"
             )
         else:
             ctx.log(f"{self.name}: front unchanged, reused")
         X = saved["X"]
-        chosen = verified_indices(len(X), o.verify)
+        chosen = saved.get("verified", verified_indices(len(X), o.verify))
         records = ctx.evaluate(X[chosen], step=self.name) if chosen else []
         by_index = dict(zip(chosen, records, strict=True))
         points = []
@@ -164,7 +173,7 @@ class ParetoStep(Step):
                 point["simulated_objectives"] = {n: sim[n] for n in o.objectives} if sim else None
                 point["rsm_error_pct"] = rsm_errors_pct(pred, sim) if sim else None
             points.append(point)
-        return {
+        entry = {
             "anchor_starts": list(starts) if starts is not None else None,
             "objectives": list(o.objectives),
             "senses": list(o.senses),
@@ -180,6 +189,173 @@ class ParetoStep(Step):
             "points": points,
             "artifact_hash": digest,
         }
+        if o.refine is not None:
+            r = o.refine
+            entry["refinement"] = {
+                "max_error_pct": r.max_error_pct,
+                "budget": r.budget,
+                "per_round": "all" if r.per_round is None else r.per_round,
+                "outputs": list(r.outputs) if r.outputs is not None else None,
+                "rounds": saved["rounds"],
+                "extra_simulations": saved["extra_simulations"],
+                "simulations": saved["simulations"],
+                "converged": saved["converged"],
+            }
+        return entry
+
+    # -------------------------------------------------------------------------------------------------
+    def _solve(self, ctx: StepContext, surfaces, *, anchors_x=None, warm_start=None):
+        o: ParetoOptions = self.options
+        problem = surface_problem(
+            surfaces, ctx.space.lower, ctx.space.upper, o.objectives, o.senses, o.search.constraints
+        )
+        nbi = NBI(n_points=o.points, anchor_sae=o.search.sae())
+        return nbi.solve(problem, anchors_x=anchors_x, warm_start=warm_start)
+
+    def _front(self, surfaces, result) -> dict[str, Any]:
+        """The saved form of an NBI result on ``surfaces`` (objectives in the study's senses)."""
+        o: ParetoOptions = self.options
+        sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
+        X = result.X
+        predicted = surfaces.predict(X)
+        return {
+            "X": X,
+            "F": result.F * sign,
+            "predicted": {k: v.tolist() for k, v in predicted.items()},
+            "anchors": {
+                "designs": result.anchors_x.tolist(),
+                "objectives": (result.anchors_f * sign).tolist(),
+            },
+            "utopia": (result.utopia * sign).tolist(),
+            "nadir": (result.nadir * sign).tolist(),
+            "spacing_cv": spacing_cv(result.F, result.utopia, result.nadir)
+            if len(o.objectives) == 2 and len(X) > 2
+            else None,
+            "infeasible": [
+                {"beta": list(p.beta), "message": p.message}
+                for p in result.points
+                if p.status == "infeasible"
+            ],
+            "dominated": sum(p.status == "dominated" for p in result.points),
+            "subproblems": len(result.points),
+        }
+
+    def _refine(self, ctx: StepContext, surfaces, result, front: dict[str, Any]) -> dict[str, Any]:
+        """The refinement loop (module docstring): simulate, check, refit, solve again (warm start)."""
+        o: ParetoOptions = self.options
+        r: FrontRefinement = o.refine
+        rounds: list[dict[str, Any]] = []
+        seen: set[str] = set()
+        used = 0  # new simulations after the first round
+        total = 0
+        converged = False
+        while True:
+            n = len(front["X"])
+            k = n if r.per_round is None else min(r.per_round, n)
+            if rounds:
+                k = min(k, r.budget - used)
+            chosen = verified_indices(n, k)
+            records = ctx.evaluate(front["X"][chosen], step=self.name) if chosen else []
+            added = len({rec.key for rec in records} - seen)
+            seen |= {rec.key for rec in records}
+            total += added
+            if rounds:
+                used += added
+            worst, rms_err, where = front_errors(front, chosen, records, surfaces, r.outputs)
+            rounds.append(
+                {
+                    "round": len(rounds),
+                    "points": n,
+                    "verified": len(chosen),
+                    "simulations_added": added,
+                    "max_error_pct": worst if np.isfinite(worst) else None,
+                    "rms_error_pct": rms_err,
+                    "worst": where,
+                }
+            )
+            ctx.log(
+                f"{self.name}: refinement round {len(rounds) - 1}: {n} points, {len(chosen)} simulated "
+                f"({added} new), largest RSM error {worst:.3g} % ({where}), RMS {rms_err:.3g} %"
+            )
+            front["verified"] = chosen
+            if worst <= r.max_error_pct:
+                converged = True
+                break
+            if used >= r.budget:
+                break
+            surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
+            result = self._solve(ctx, surfaces, warm_start=result)
+            front = self._front(surfaces, result)
+        return {
+            **front,
+            "rounds": rounds,
+            "extra_simulations": used,
+            "simulations": total,
+            "converged": converged,
+            "surfaces": surfaces,
+        }
+
+
+def front_errors(front, chosen, records, surfaces, outputs) -> tuple[float, float, str | None]:
+    """The refinement criterion over the simulated front points: the largest RSM error over the points
+    and ``outputs`` (all predicted outputs when None; Eq. 7.3, or percent of the training range where
+    a simulated value is 0: :func:`workflows.steps.optimise.refinement_error_pct`), the RMS of the
+    errors over points and outputs, and where the largest is ("point I OUTPUT"). Infinite when a
+    point could not be simulated."""
+    worst, where, errors = 0.0, None, []
+    for i, rec in zip(chosen, records, strict=True):
+        sim = simulated_outputs(rec)
+        if not sim:
+            return float("inf"), float("nan"), f"point {i} {rec.status}"
+        for name, values in front["predicted"].items():
+            if outputs is not None and name not in outputs:
+                continue
+            pred = {name: float(values[i])}
+            e = refinement_error_pct(
+                {"predicted": pred, "simulated": sim, "rsm_error_pct": rsm_errors_pct(pred, sim)}, surfaces
+            )
+            errors.append(e)
+            if e > worst:
+                worst, where = e, f"point {i} {name}"
+    rms_err = float(np.sqrt(np.mean(np.square(errors)))) if errors else float("nan")
+    return worst, rms_err, where
+
+
+def parse_front_refinement(raw: Any, where: OptionContext, verify: int) -> FrontRefinement | None:
+    """``refine`` of a pareto step: false / true / a mapping of :class:`FrontRefinement` options;
+    ``per_round`` defaults to the step's ``verify``."""
+    key = f"{where.key}.refine"
+    if raw is False or raw is None:
+        return None
+    if raw is True:
+        raw = {}
+    if not isinstance(raw, Mapping):
+        raise InputError(where.file, key, "false, true or a mapping of refinement options", got=raw)
+    for name in raw:
+        if name not in _REFINE_KEYS:
+            raise InputError(where.file, f"{key}.{name}", f"one of {', '.join(_REFINE_KEYS)}", got=name)
+    values: dict[str, Any] = {}
+    v = raw.get("max_error_pct", FrontRefinement.max_error_pct)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
+        raise InputError(where.file, f"{key}.max_error_pct", "a positive percentage", got=v)
+    values["max_error_pct"] = float(v)
+    v = raw.get("budget", FrontRefinement.budget)
+    if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+        raise InputError(where.file, f"{key}.budget", "a positive integer", got=v)
+    values["budget"] = v
+    v = raw.get("per_round", verify)
+    if v != "all" and (isinstance(v, bool) or not isinstance(v, int) or v < 2):
+        raise InputError(
+            where.file, f"{key}.per_round", "all or an integer >= 2 (both ends; default: verify)", got=v
+        )
+    values["per_round"] = None if v == "all" else v
+    v = raw.get("outputs")
+    if v is not None:
+        if not isinstance(v, list) or not v or any(n not in where.outputs for n in v):
+            expected = f"a list of outputs of the study ({', '.join(where.outputs)})"
+            raise InputError(where.file, f"{key}.outputs", expected, got=v)
+        values["outputs"] = tuple(v)
+    return FrontRefinement(**values)
 
 
 def anchor_starts(ctx: StepContext, o: ParetoOptions) -> dict[str, dict[str, float]] | None:

@@ -164,3 +164,24 @@ def test_three_objectives_cover_the_pareto_triangle():
     np.testing.assert_allclose(X.sum(1), 1.0, atol=1e-3)
     assert X.min() > -1e-3
     assert len(np.unique(np.round(X, 2), axis=0)) == 15  # distinct points
+
+
+def test_warm_start_follows_a_moved_front(convex_front, monkeypatch):
+    """Warm-started from the convex front, NBI solves the front of the problem whose second centre moved
+    to 1.2 (Pareto set x = a (1, ..., 1), a in [0, 1.2], front sqrt(f1) + sqrt(f2) = 1.2) without a new
+    hybrid anchor search: the earlier anchors are re-minimised locally."""
+
+    def moved(X):
+        return np.column_stack([(X**2).mean(1), ((X - 1.2) ** 2).mean(1)])
+
+    def boom(*a, **k):
+        raise AssertionError("a hybrid anchor search was run despite the warm start")
+
+    monkeypatch.setattr("workflows.search.nbi.hybrid_minimize", boom)
+    r = NBI().solve(Problem(np.full(5, -1.0), np.full(5, 2.0), moved), warm_start=convex_front)
+    assert all(p.status in ("ok", "anchor") for p in r.points)
+    F = r.F
+    np.testing.assert_allclose(np.sqrt(F[:, 0]) + np.sqrt(F[:, 1]), 1.2, atol=1e-5)
+    np.testing.assert_allclose(r.anchors_x[1], 1.2, atol=1e-4)
+    with pytest.raises(ValueError, match="warm start"):
+        NBI(n_points=5).solve(Problem(np.full(5, -1.0), np.full(5, 2.0), moved), warm_start=convex_front)

@@ -47,6 +47,18 @@ def test_zdt1_pareto_front():
     assert set(adapter.inputs()) == {f"x{i}" for i in range(1, 31)}
 
 
+def test_bisphere_pareto_front():
+    """Two spheres centred on 0 and e1 (Schaffer 1985, shifted by 1): on the edge x1 = t, x2.. = 0,
+    f1 = 1 + t^2 and f2 = 1 + (1 - t)^2, so sqrt(f1 - 1) + sqrt(f2 - 1) = 1; leaving the edge raises both."""
+    adapter = make("bisphere", dimension=4)
+    for t in np.linspace(0.0, 1.0, 5):
+        out = adapter.evaluate({"x1": t, "x2": 0.0, "x3": 0.0, "x4": 0.0}).outputs
+        assert out["f1"] == pytest.approx(1 + t * t) and out["f2"] == pytest.approx(1 + (1 - t) ** 2)
+        assert math.sqrt(out["f1"] - 1) + math.sqrt(out["f2"] - 1) == pytest.approx(1.0)
+        off = adapter.evaluate({"x1": t, "x2": 0.1, "x3": 0.0, "x4": 0.0}).outputs
+        assert off["f1"] > out["f1"] and off["f2"] > out["f2"]
+
+
 def test_branin_partial_raises_on_part_of_domain():
     adapter = make("branin_partial")
     assert adapter.evaluate({"x1": 0.0, "x2": 5.0}).outputs["f"] > 0

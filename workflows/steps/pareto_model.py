@@ -3,7 +3,8 @@ mapping the trade parameter ``s`` in [0, 1] (0: the first objective's optimum, 1
 design variables and every predicted output.
 
 Options: ``pareto`` (the earlier pareto step, required), ``kernel`` (1-D RBF kernel, default ``cubic``).
-The summary entry reports the model's extremes and its consistency with the surfaces: the relative
+The summary entry reports the model's extremes and its consistency with the surfaces (those the front
+was solved on: with ``refine``, the refitted surfaces saved with the front): the relative
 difference between the model's outputs and the surfaces' prediction at the model's design, midway
 between the front points (a model that only interpolates the objectives but not the designs would
 fail this check).
@@ -93,9 +94,9 @@ class ParetoModelStep(Step):
                     got=str(error),
                 ) from None
             ctx.save_artifact(self.name, model, inputs_hash=digest)
-        # consistency with the surfaces, midway between front points
-        surrogate = ctx.study.step(o.pareto).options.search.surrogate
-        surfaces, _ = load_surfaces(ctx, surrogate, f"pipeline.{self.name}.pareto")
+        # consistency with the surfaces the front was solved on (a refined front saves its refitted ones),
+        # midway between front points
+        surfaces = front_surfaces(ctx, o.pareto, front, f"pipeline.{self.name}.pareto")
         s_mid = (model.s_[:-1] + model.s_[1:]) / 2
         X, F, Ym = model.predict(s_mid)
         on_surfaces = surfaces.predict(X)
@@ -120,6 +121,15 @@ class ParetoModelStep(Step):
             "consistency_with_surfaces_pct": consistency,
             "artifact_hash": digest,
         }
+
+
+def front_surfaces(ctx: StepContext, pareto_step: str, front: Mapping[str, Any], where_key: str):
+    """The surfaces the front of ``pareto_step`` was solved on: the refitted ones saved with a refined
+    front, else those of its surrogate step."""
+    if front.get("surfaces") is not None:
+        return front["surfaces"]
+    surrogate = ctx.study.step(pareto_step).options.search.surrogate
+    return load_surfaces(ctx, surrogate, where_key)[0]
 
 
 def load_pareto_model(ctx: StepContext, step_name: str, where_key: str) -> ParetoModel:

@@ -8,18 +8,20 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 ``anchors_from_optima`` (default true): start the anchors from the verified designs of earlier
 ``optimise`` steps of the same objectives instead of new hybrid searches.
 
-``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
-all, outputs: [...]}``: the infill loop of docs/search.md on the front. Each round simulates
-``per_round`` front points (evenly spread, both ends included; ``all``: every point of the front;
-default: ``verify``);
-while the largest RSM error (Eq. 7.3; where a simulated value is 0, in percent of the output's range
-over the training data) over those points and the ``outputs`` (default: every fitted output) exceeds
-``max_error_pct``, the surfaces are refitted on their surrogate step's data plus every simulation of
-this step, and NBI is solved again, warm-started from the previous front. It stops when the simulated
+``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60,
+per_round: all, outputs: [...], nugget: 1e-5}``: the infill loop of docs/search.md on the front.
+Each round simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every
+point of the front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated
+value is 0, in percent of the output's range over the training data) over those points and the
+``outputs`` (default: every fitted output) exceeds ``max_error_pct``, the surfaces are refitted on
+their surrogate step's data plus every simulation of this step (Kriging ones with their trained
+hyper-parameters and a nugget of at least ``nugget``; 0: their own: front points lie close together,
+and without it the correlation matrix is near singular and the Kriging interpolant oscillates between
+them), and NBI is solved again, warm-started from the previous front. It stops when the simulated
 points are within the threshold (``converged``) or when ``budget`` simulations beyond the first
-round are spent (a last round is cut to the budget left). The reported front is the last one verified
-(its points simulated in the last round); the surfaces it was solved on are saved with it and used by
-the ``pareto_model`` step.
+round are spent (a last round is cut to the budget left). The reported front is the last one
+verified (its points simulated in the last round); the surfaces it was solved on are saved with it
+and used by the ``pareto_model`` step.
 
 Summary entry: the anchors, utopia and nadir; per Pareto point its trade position, design, predicted
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error
@@ -59,7 +61,7 @@ from workflows.steps.refit import refit_with_step
 from workflows.steps.surrogate import load_surfaces
 
 _KEYS = (*_SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine")
-_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs")
+_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget")
 
 
 @dataclass(frozen=True)
@@ -71,6 +73,7 @@ class FrontRefinement:
     budget: int = 60
     per_round: int | None = None
     outputs: tuple[str, ...] | None = None
+    nugget: float = 1e-5
 
 
 @dataclass(frozen=True)
@@ -283,7 +286,9 @@ class ParetoStep(Step):
                 break
             if used >= r.budget:
                 break
-            surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
+            surfaces = refit_with_step(
+                ctx, surfaces, o.search.surrogate, self.name, min_nugget=r.nugget or None
+            )
             result = self._solve(ctx, surfaces, warm_start=result)
             front = self._front(surfaces, result)
         return {
@@ -355,6 +360,10 @@ def parse_front_refinement(raw: Any, where: OptionContext, verify: int) -> Front
             expected = f"a list of outputs of the study ({', '.join(where.outputs)})"
             raise InputError(where.file, f"{key}.outputs", expected, got=v)
         values["outputs"] = tuple(v)
+    v = raw.get("nugget", FrontRefinement.nugget)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v < 1:
+        raise InputError(where.file, f"{key}.nugget", "a number in [0, 1) (0: the surfaces' own)", got=v)
+    values["nugget"] = float(v)
     return FrontRefinement(**values)
 
 

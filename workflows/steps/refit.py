@@ -9,15 +9,20 @@ from workflows.steps.surrogate import add_feasibility, feasibility_data, trainin
 
 
 def refit_with_step(
-    ctx: StepContext, surfaces: SurfaceSet, surrogate_step: str, step_name: str
+    ctx: StepContext,
+    surfaces: SurfaceSet,
+    surrogate_step: str,
+    step_name: str,
+    *,
+    min_nugget: float | None = None,
 ) -> SurfaceSet:
     """``surfaces`` (of the study's step ``surrogate_step``) refitted on that step's training data plus
     the ``ok`` evaluations requested by ``step_name``, each design once. Kriging surfaces keep their
-    trained hyper-parameters (:meth:`SurfaceSet.refit`); a ``feasible`` surface is rebuilt from the
-    same steps' ok / infeasible flags."""
+    trained hyper-parameters (:meth:`SurfaceSet.refit`, which also takes ``min_nugget``); a
+    ``feasible`` surface is rebuilt from the same steps' ok / infeasible flags."""
     data = (*ctx.study.step(surrogate_step).options.data, step_name)
     X, Y, _ = training_data(ctx, data, tuple(surfaces.methods))
-    refitted = surfaces.refit(X, Y)
+    refitted = surfaces.refit(X, Y, min_nugget=min_nugget)
     if "feasible" in surfaces.surfaces_:
         add_feasibility(refitted, *feasibility_data(ctx, data))
     return refitted

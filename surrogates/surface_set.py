@@ -80,15 +80,15 @@ class SurfaceSet:
         Y: Mapping[str, np.ndarray],
         *,
         keep_hyperparameters: bool = True,
-        min_nugget: float | None = None,
+        min_nugget: Mapping[str, float] | None = None,
     ) -> SurfaceSet:
         """A new set fitted on new data with the same methods and options. With
         ``keep_hyperparameters``, Kriging surfaces keep their trained correlation parameters
         (``hyper_opt='NoOp'``): a few added points barely move them, and the COBYLA search on 600 x 14
-        data takes minutes. ``min_nugget``: Kriging surfaces are refitted with at least this nugget
-        (added to the diagonal of the correlation matrix): points added close together (along a Pareto
-        front) make the matrix of long-range correlations near singular, and the interpolant
-        oscillates between them."""
+        data takes minutes. ``min_nugget``: per output, the smallest nugget (added to the diagonal of
+        the correlation matrix) its Kriging surface is refitted with: points added close together
+        (along a Pareto front) can make the matrix of long-range correlations near singular, and the
+        interpolant then oscillates between them."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
         new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper)
         new.outputs_ = tuple(self.methods)
@@ -98,8 +98,8 @@ class SurfaceSet:
             params = old.get_params()
             if keep_hyperparameters and isinstance(old, KrigingSurface):
                 params.update(hyper_opt="NoOp", theta0=list(old.theta_[0]))
-            if min_nugget is not None and isinstance(old, KrigingSurface):
-                params["nugget"] = max(min_nugget, params.get("nugget") or 0.0)
+            if min_nugget and name in min_nugget and isinstance(old, KrigingSurface):
+                params["nugget"] = max(min_nugget[name], params.get("nugget") or 0.0)
             new.surfaces_[name] = type(old)(**params).fit(X, np.asarray(Y[name], dtype=float))
         new.n_features_in_ = X.shape[1]
         return new

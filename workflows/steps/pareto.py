@@ -8,20 +8,19 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 ``anchors_from_optima`` (default true): start the anchors from the verified designs of earlier
 ``optimise`` steps of the same objectives instead of new hybrid searches.
 
-``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60,
-per_round: all, outputs: [...], nugget: 1e-5}``: the infill loop of docs/search.md on the front.
-Each round simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every
-point of the front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated
-value is 0, in percent of the output's range over the training data) over those points and the
-``outputs`` (default: every fitted output) exceeds ``max_error_pct``, the surfaces are refitted on
-their surrogate step's data plus every simulation of this step (Kriging ones with their trained
-hyper-parameters and a nugget of at least ``nugget``; 0: their own: front points lie close together,
-and without it the correlation matrix is near singular and the Kriging interpolant oscillates between
-them), and NBI is solved again, warm-started from the previous front. It stops when the simulated
-points are within the threshold (``converged``) or when ``budget`` simulations beyond the first
-round are spent (a last round is cut to the budget left). The reported front is the last one
-verified (its points simulated in the last round); the surfaces it was solved on are saved with it
-and used by the ``pareto_model`` step.
+``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
+all, outputs: [...], nugget: 1e-5}``: the infill loop of docs/search.md on the front. Each round
+simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every point of the
+front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated value is 0, in
+percent of the output's range over the training data) over those points and the ``outputs`` (default:
+every fitted output) exceeds ``max_error_pct``, the surfaces are refitted on their surrogate step's data
+plus every simulation of this step (Kriging ones with their trained hyper-parameters; full Kriging (KRG)
+ones with a nugget of at least ``nugget``, 0: their own: front points lie close together, and without it
+the correlation matrix can become near singular and the interpolant oscillate between them), and NBI is
+solved again, warm-started from the previous front. It stops when the simulated points are within the
+threshold (``converged``) or when ``budget`` simulations beyond the first round are spent (a last round
+is cut to the budget left). The reported front is the last one verified (its points simulated in the
+last round); the surfaces it was solved on are saved with it and used by the ``pareto_model`` step.
 
 Summary entry: the anchors, utopia and nadir; per Pareto point its trade position, design, predicted
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error
@@ -40,6 +39,7 @@ from typing import Any
 import numpy as np
 
 from simulators.errors import InputError
+from surrogates.kriging import KrigingSurface
 from workflows.search.nbi import NBI, spacing_cv
 from workflows.search.surface_problem import surface_problem
 from workflows.search.verification import rsm_errors_pct
@@ -287,7 +287,7 @@ class ParetoStep(Step):
             if used >= r.budget:
                 break
             surfaces = refit_with_step(
-                ctx, surfaces, o.search.surrogate, self.name, min_nugget=r.nugget or None
+                ctx, surfaces, o.search.surrogate, self.name, min_nugget=krg_nuggets(surfaces, r.nugget)
             )
             result = self._solve(ctx, surfaces, warm_start=result)
             front = self._front(surfaces, result)
@@ -299,6 +299,19 @@ class ParetoStep(Step):
             "converged": converged,
             "surfaces": surfaces,
         }
+
+
+def krg_nuggets(surfaces, nugget: float) -> dict[str, float]:
+    """The nugget floor of the refits, per output whose surface is full Kriging (KRG). Measured on the
+    police front (docs/search.md): with 60 front points added, the EPNL KRG (14 length scales, some
+    very long) became near singular and oscillated by thousands of dB between them, held-out front
+    error 252 % without a nugget, 1.3 % with 1e-5; the KPLS surfaces (2 components) stayed well
+    conditioned and a nugget only degraded them (CO2 0.4 % -> 2.7 %), so they keep their own."""
+    return {
+        name: nugget
+        for name, s in surfaces.surfaces_.items()
+        if nugget > 0 and isinstance(s, KrigingSurface) and s.kind == "KRG"
+    }
 
 
 def front_errors(front, chosen, records, surfaces, outputs) -> tuple[float, float, str | None]:

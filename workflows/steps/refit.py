@@ -3,6 +3,8 @@ added (refinement of an optimum, of a Pareto front): the infill loop of docs/sea
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from surrogates.surface_set import SurfaceSet
 from workflows.steps.base import StepContext
 from workflows.steps.surrogate import add_feasibility, feasibility_data, training_data
@@ -14,7 +16,7 @@ def refit_with_step(
     surrogate_step: str,
     step_name: str,
     *,
-    min_nugget: float | None = None,
+    min_nugget: Mapping[str, float] | None = None,
 ) -> SurfaceSet:
     """``surfaces`` (of the study's step ``surrogate_step``) refitted on that step's training data plus
     the ``ok`` evaluations requested by ``step_name``, each design once. Kriging surfaces keep their

@@ -87,16 +87,17 @@ pipeline:
   # missed the police optima by 4 % (fuel) and 10 % (EPNL)), the hybrid SAE + SQP search for each
   # objective refined by simulation until the RSM error at the optimum is <= 0.5 % (docs/search.md),
   # surfaces refitted on the DOE plus those refinement simulations (RBF for fuel: the KPLS mean is too
-  # rough at the finite-difference step for NBI's SLSQP), an NBI Pareto front fuel / EPNL on them whose
-  # anchors start from the optima, its interpolated model and the design picked at the
-  # accepted fuel increase, then the report.
+  # rough at the finite-difference step for NBI's SLSQP), an NBI Pareto front fuel / EPNL on them,
+  # refined: every front point simulated per round (verify: 21) and the surfaces refitted until the RSM
+  # errors are <= 0.5 % or 60 more simulations are spent (docs/search.md), its interpolated model and
+  # the design picked at the accepted fuel increase, then the report.
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, refine: true}
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, refine: true}
   - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 40}}
   - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
-  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 5, anchors_from_optima: false, refine: {per_round: all, budget: 60, nugget: 1.0e-5}}
+  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, accept_fuel_increase_pct: 3}
   - {name: report, step: report, contour: {output: fuel_kg, x: cruise1_speed_kt, y: loiter_speed_kt}}   # Fig. 7.4-style fuel surface

@@ -144,3 +144,23 @@ def test_refit_keeps_kriging_hyper_parameters(data):
     assert again.surfaces_["b"].hyper_opt == "NoOp"
     np.testing.assert_allclose(again.predict(X)["a"], y, rtol=1e-8)  # refitted on all 50 points
     np.testing.assert_allclose(again.predict(X)["b"], y, atol=1e-5)
+
+
+def test_refit_nugget_floor_for_full_kriging_only(data):
+    """``min_nugget`` regularises the named Kriging surfaces (the correlation matrix gets the nugget on
+    its diagonal, so the refit no longer interpolates exactly); the front refinement asks it only for
+    full Kriging (KRG) outputs, KPLS ones keep their own."""
+    from workflows.steps.pareto import krg_nuggets
+
+    X, y, lower, upper = data
+    sset = SurfaceSet(methods={"a": "rbf", "b": "kriging", "c": "kpls"}, lower=lower, upper=upper).fit(
+        X[:40], {"a": y[:40], "b": y[:40], "c": y[:40]}
+    )
+    floors = krg_nuggets(sset, 1e-2)
+    assert floors == {"b": 1e-2} and krg_nuggets(sset, 0.0) == {}
+    exact = sset.refit(X, {"a": y, "b": y, "c": y})
+    smooth = sset.refit(X, {"a": y, "b": y, "c": y}, min_nugget=floors)
+    assert smooth.surfaces_["b"].nugget == 1e-2 and smooth.surfaces_["c"].nugget is None
+    np.testing.assert_allclose(exact.predict(X)["b"], y, atol=1e-5)
+    assert np.abs(smooth.predict(X)["b"] - y).max() > 1e-4  # regularised: no longer through the data
+    np.testing.assert_array_equal(smooth.predict(X)["c"], exact.predict(X)["c"])

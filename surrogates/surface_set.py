@@ -49,15 +49,25 @@ class SurfaceSet:
         self.lower = lower
         self.upper = upper
 
-    def fit(self, X: np.ndarray, Y: Mapping[str, np.ndarray]) -> SurfaceSet:
-        """Fit every output of ``methods`` on designs ``X`` (n, d) and outputs ``Y[name]`` (n,)."""
+    def fit(
+        self,
+        X: np.ndarray,
+        Y: Mapping[str, np.ndarray],
+        *,
+        hyperparameters: Mapping[str, list[float]] | None = None,
+    ) -> SurfaceSet:
+        """Fit every output of ``methods`` on designs ``X`` (n, d) and outputs ``Y[name]`` (n,).
+        ``hyperparameters``: output -> Kriging correlation parameters to keep (no new search)."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
         self.outputs_ = tuple(self.methods)
         self.surfaces_ = {}
         opts = self.options or {}
         for name in self.outputs_:
             method = self.methods[name]
-            surface = make_surface(method, opts.get(method), self.lower, self.upper)
+            method_opts = dict(opts.get(method) or {})
+            if hyperparameters and name in hyperparameters and METHODS.get(method) is KrigingSurface:
+                method_opts.update(hyper_opt="NoOp", theta0=list(hyperparameters[name]))
+            surface = make_surface(method, method_opts, self.lower, self.upper)
             self.surfaces_[name] = surface.fit(X, np.asarray(Y[name], dtype=float))
         self.n_features_in_ = X.shape[1]
         return self

@@ -53,6 +53,7 @@ class RunOptions:
     retry_failed: bool = False
     progress: bool | None = None
     quiet: bool = False
+    until: str | None = None   # stop after this step (e.g. a DOE campaign now, the searches later)
 
 
 def study_identity(study: Study, adapter: Any = None) -> str:
@@ -375,6 +376,9 @@ def run_pipeline(
             ctx.summary[spec.name] = entry
             summary["campaign"] = ctx.campaign.counts(identity=ctx.identity)
             write_summary(results, summary)
+            if spec.name == options.until:
+                ctx.log(f"stopped after step {spec.name} (--until)")
+                break
         summary["campaign"] = ctx.campaign.counts(identity=ctx.identity)
         summary["finished_at"] = _now()
         write_summary(results, summary)

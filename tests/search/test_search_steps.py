@@ -406,3 +406,29 @@ def test_select_flags_on_a_known_front(tmp_path, capsys):
     assert main(["select", str(path), "--results", str(results), "--accept-fuel-increase", "3%"]) == 0
     assert main(["select", str(path), "--results", str(results), "--accept-fuel-increase", "300%"]) == 2
     assert "within the Pareto front" in capsys.readouterr().err
+
+
+def test_surrogate_keeps_hyperparameters_of_an_earlier_step(tmp_path, capsys):
+    """``hyperparameters_from``: the Kriging surface refitted on more data keeps the earlier step's
+    correlation parameters (no new search) and interpolates the new data; an RBF output, or a Kriging
+    output with other options, is fitted as usual."""
+    text = ZDT.split("  - {name: f2_opt")[0] + (
+        "  - {name: more, step: doe, samples: 15, seed: 9}\n"
+        "  - {name: rsm2, step: surrogate, data: [doe, more], method: rbf, per_output: {f2: kriging},\n"
+        "     kriging_loo_points: 5, hyperparameters_from: rsm}\n"
+    )
+    path = write(tmp_path, text)
+    results = tmp_path / "r"
+    summary = run_pipeline(load_study(path), results, RunOptions(jobs=1, quiet=True, progress=False))
+    assert summary["steps"]["rsm2"]["kept_hyperparameters"] == ["f2"]
+    from surrogates.persistence import load
+
+    first = load(results / "artifacts" / "rsm" / "surfaces.pkl").surfaces_["f2"]
+    second = load(results / "artifacts" / "rsm2" / "surfaces.pkl").surfaces_["f2"]
+    np.testing.assert_allclose(second.theta_[0], first.theta_[0])
+    assert second.hyper_opt == "NoOp" and len(second.y_) == len(first.y_) + 15
+    X = second.lower_ + second.X_unit_ * (second.upper_ - second.lower_)
+    np.testing.assert_allclose(second.predict(X), second.y_, atol=1e-4 * np.ptp(second.y_))
+    bad = text.replace("hyperparameters_from: rsm", "hyperparameters_from: more")
+    assert main(["run", str(write(tmp_path, bad, "bad.yaml")), "--results", str(tmp_path / "b")]) == 2
+    assert "pipeline.rsm2.hyperparameters_from" in capsys.readouterr().err

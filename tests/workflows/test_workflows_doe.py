@@ -129,3 +129,34 @@ def test_changed_model_is_evaluated_afresh_and_old_rows_are_left_out(write_study
     table = pd.read_csv(results / "evaluations.csv")
     assert len(table) == 12 and table["current"].sum() == 6
     sys.modules.pop("m", None)
+
+
+def test_run_until_a_step_then_the_rest(write_study, tmp_path, capsys):
+    """``study run --until doe`` runs the DOE campaign only; a later run goes on from it without
+    simulating the DOE again; an unknown step is exit 2 naming --until."""
+    from workflows.cli import main
+
+    text = """\
+    name: until
+    adapter: {name: analytic, config: {problem: branin}}
+    variables:
+      x1: {bounds: [-5, 10], baseline: 0}
+      x2: {bounds: [0, 15], baseline: 5}
+    outputs:
+      f: {sense: minimise}
+    pipeline:
+      - {name: doe, step: doe, samples: 20, seed: 3}
+      - {name: rsm, step: surrogate, data: doe}
+    """
+    path = write_study(text)
+    results = tmp_path / "r"
+    assert main(["run", str(path), "--results", str(results), "--until", "doe", "--no-progress"]) == 0
+    summary = json.loads((results / "summary.json").read_text())
+    assert list(summary["steps"]) == ["doe"] and summary["steps"]["doe"]["cached"] == 0
+    assert main(["run", str(path), "--results", str(results), "--no-progress"]) == 0
+    summary = json.loads((results / "summary.json").read_text())
+    assert list(summary["steps"]) == ["doe", "rsm"] and summary["steps"]["doe"]["cached"] == 21
+    capsys.readouterr()
+    assert main(["run", str(path), "--results", str(results), "--until", "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "--until" in err and "Traceback" not in err

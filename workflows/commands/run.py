@@ -1,11 +1,13 @@
-"""``study run STUDY.yaml [--jobs N] [--backend loky|dask://HOST:PORT] [--samples N] [--results DIR]``:
-run the pipeline; what the campaign store already has is not simulated again."""
+"""``study run STUDY.yaml [--jobs N] [--backend loky|dask://HOST:PORT] [--samples N] [--until STEP]
+[--results DIR]``: run the pipeline (up to and including ``STEP``); what the campaign store already has
+is not simulated again."""
 
 from __future__ import annotations
 
 import argparse
 import json
 
+from simulators.errors import InputError
 from workflows.cli_options import add_results_argument, add_study_argument, load, positive_float, positive_int
 from workflows.cli_options import results_dir as results_folder
 
@@ -29,6 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--retry-failed", action="store_true", help="evaluate failed designs again")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument(
+        "--until", default=None, metavar="STEP", help="stop after this pipeline step (e.g. the doe)"
+    )
     parser.add_argument("--json", action="store_true", help="print summary.json's content on stdout")
     add_results_argument(parser)
     parser.set_defaults(func=main)
@@ -44,12 +49,17 @@ def main(args: argparse.Namespace) -> int:
     timeout_s = positive_float(args.timeout, "--timeout")
     study = with_samples(load(args), samples)
     folder = results_folder(args, study)
+    steps = [spec.name for spec in study.pipeline]
+    if args.until is not None and args.until not in steps:
+        expected = f"a step of the pipeline ({', '.join(steps)})"
+        raise InputError(study.file, "--until", expected, got=args.until)
     options = RunOptions(
         jobs=jobs,
         backend=backend,
         timeout_s=timeout_s,
         retry_failed=args.retry_failed,
         progress=False if args.no_progress else None,
+        until=args.until,
     )
     summary = run_pipeline(study, folder, options)
     if args.json:

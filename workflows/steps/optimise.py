@@ -8,10 +8,16 @@ Options:
 - ``constraints``: list of ``"OUTPUT <= VALUE"`` / ``"OUTPUT >= VALUE"`` on the surfaces;
 - ``population`` (lambda, default 75), ``mu`` (default lambda / 4), ``sigma0`` (0.3), ``tol`` (SAE step
   length, 1e-2), ``restarts`` (2; 0 = the thesis' single run), ``seed`` (1), ``sqp_tol`` (1e-4);
-- ``refine``: ``false`` (default), ``true`` or ``{max_error_pct: 0.5, budget: 20, infill: 4,
-  radius: 0.05}``: add the verified optimum and ``infill`` designs around it (within ``radius`` of the
-  unit cube) to the training data, refit, search again; stop when the RSM error at the verified optimum
-  is below ``max_error_pct`` for every output or ``budget`` extra simulations are spent.
+- ``refine``: ``false`` (default), ``true`` or ``{max_error_pct: 0.5, budget: 20, strategy:
+  trust_region, trust_radius: 0.2, infill: 4, radius: 0.05, nugget: 1e-5}``: refine the surfaces by
+  simulation until the RSM error at the verified optimum is within ``max_error_pct`` for every output,
+  or ``budget`` extra simulations are spent. Each round simulates ``infill`` random designs within
+  ``radius`` (unit cube) of the current design, refits the surfaces on their data plus every
+  simulation of this step (Kriging with its trained hyper-parameters, full Kriging with a nugget of at
+  least ``nugget``) and searches again: ``strategy: trust_region`` (default) in a box of half-width
+  ``trust_radius`` around the best simulated design, resized by the ratio of simulated to predicted
+  improvement (see :meth:`OptimiseStep._refine_trust_region`); ``global``: the whole space (the former
+  scheme, which can chase optimistic dips of a rough surface from corner to corner).
 
 Reported optima are the simulated ones (thesis 7.5.2: the RSMs only drive the search). The summary
 entry holds the design, the RSM prediction, the simulation, the RSM relative error per output (Eq. 7.3)
@@ -36,7 +42,7 @@ from workflows.search.surface_problem import OutputConstraint, parse_constraint,
 from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.refit import refit_with_step
+from workflows.steps.refit import krg_nuggets, refit_with_step
 from workflows.steps.surrogate import load_surfaces
 
 _SEARCH_KEYS = (
@@ -51,7 +57,7 @@ _SEARCH_KEYS = (
     "sqp_tol",
 )
 _KEYS = (*_SEARCH_KEYS, "objective", "sense", "refine")
-_REFINE_KEYS = ("max_error_pct", "budget", "infill", "radius", "strategy", "trust_radius")
+_REFINE_KEYS = ("max_error_pct", "budget", "infill", "radius", "strategy", "trust_radius", "nugget")
 _STRATEGIES = ("trust_region", "global")
 
 
@@ -92,6 +98,7 @@ class Refinement:
     radius: float = 0.05
     strategy: str = "trust_region"
     trust_radius: float = 0.2
+    nugget: float = 1e-5
 
 
 @dataclass(frozen=True)
@@ -259,6 +266,7 @@ class OptimiseStep(Step):
                 "radius": (lambda v: _num(v) and 0 < v <= 0.5, "a number in (0, 0.5]"),
                 "strategy": (lambda v: v in _STRATEGIES, " or ".join(_STRATEGIES)),
                 "trust_radius": (lambda v: _num(v) and 0 < v <= 0.5, "a number in (0, 0.5]"),
+                "nugget": (lambda v: _num(v) and 0 <= v < 1, "a number in [0, 1) (0: the surfaces' own)"),
             }
             vals = {}
             for key, (ok, expected) in checks.items():
@@ -378,7 +386,9 @@ class OptimiseStep(Step):
             if used >= r.budget:
                 return used, False, res
             used += self._infill(ctx, rng, res.x, min(r.infill, r.budget - used - 1), r.radius)
-            surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
+            surfaces = refit_with_step(
+                ctx, surfaces, o.search.surrogate, self.name, min_nugget=krg_nuggets(surfaces, r.nugget)
+            )
             res = self._search(surfaces, ctx, seed_offset=len(iterations))
             iterations.append(self._verify(ctx, surfaces, res.x))
             used += 1
@@ -427,7 +437,9 @@ class OptimiseStep(Step):
                 return used, False, centre, res
             xc = ctx.space.as_vector(c["design"])
             used += self._infill(ctx, rng, xc, min(r.infill, r.budget - used - 1), min(r.radius, radius))
-            surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name)
+            surfaces = refit_with_step(
+                ctx, surfaces, o.search.surrogate, self.name, min_nugget=krg_nuggets(surfaces, r.nugget)
+            )
             uc = ctx.space.to_unit(xc[None])[0]
             box = (
                 ctx.space.from_unit(np.clip(uc - radius, 0.0, 1.0)[None])[0],

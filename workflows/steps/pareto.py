@@ -39,7 +39,6 @@ from typing import Any
 import numpy as np
 
 from simulators.errors import InputError
-from surrogates.kriging import KrigingSurface
 from workflows.search.nbi import NBI, spacing_cv
 from workflows.search.surface_problem import surface_problem
 from workflows.search.verification import rsm_errors_pct
@@ -57,7 +56,7 @@ from workflows.steps.optimise import (
     simulated_outputs,
     unknown_keys,
 )
-from workflows.steps.refit import refit_with_step
+from workflows.steps.refit import krg_nuggets, refit_with_step
 from workflows.steps.surrogate import load_surfaces
 
 _KEYS = (*_SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine")
@@ -299,19 +298,6 @@ class ParetoStep(Step):
             "converged": converged,
             "surfaces": surfaces,
         }
-
-
-def krg_nuggets(surfaces, nugget: float) -> dict[str, float]:
-    """The nugget floor of the refits, per output whose surface is full Kriging (KRG). Measured on the
-    police front (docs/search.md): with 60 front points added, the EPNL KRG (14 length scales, some
-    very long) became near singular and oscillated by thousands of dB between them, held-out front
-    error 252 % without a nugget, 1.3 % with 1e-5; the KPLS surfaces (2 components) stayed well
-    conditioned and a nugget only degraded them (CO2 0.4 % -> 2.7 %), so they keep their own."""
-    return {
-        name: nugget
-        for name, s in surfaces.surfaces_.items()
-        if nugget > 0 and isinstance(s, KrigingSurface) and s.kind == "KRG"
-    }
 
 
 def front_errors(front, chosen, records, surfaces, outputs) -> tuple[float, float, str | None]:

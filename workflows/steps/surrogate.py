@@ -12,6 +12,10 @@ Options:
 - ``validation``: ``loo`` (default) or ``none``; ``kriging_loo_points``: LOO refits per Kriging
   output (default 100; all points when null);
 - ``strong_correlation``: |r| from which two outputs count as strongly correlated (default 0.95);
+- ``hyperparameters_from``: an earlier surrogate step; every Kriging / KPLS output fitted here by the
+  same method and Kriging options as there keeps that step's trained correlation parameters (SMT
+  ``hyper_opt='NoOp'``) instead of a new search: for surfaces refitted on the DOE plus a few searches'
+  simulations, where a new COBYLA search on 700+ x 14 data takes minutes and moves little;
 - ``feasibility``: ``auto`` (default: when the data hold infeasible evaluations), ``true`` or ``false``:
   also fit a surface ``feasible`` (cubic RBF of 1 = ok, 0 = infeasible over both kinds of evaluation),
   so that searches can keep to the feasible region with the constraint ``"feasible >= 0.5"``.
@@ -38,6 +42,7 @@ from workflows.steps.base import OptionContext, Step, StepContext
 
 _KEYS = (
     "feasibility",
+    "hyperparameters_from",
     "data",
     "method",
     "per_output",
@@ -66,6 +71,7 @@ class SurrogateOptions:
     kriging_loo_points: int | None = 100
     strong_correlation: float = 0.95
     feasibility: str = "auto"
+    hyperparameters_from: str | None = None
 
 
 def _names(value: Any) -> tuple[str, ...] | None:
@@ -175,6 +181,13 @@ def parse_surrogate_options(raw: Mapping[str, Any], where: OptionContext) -> Sur
     feasibility = raw.get("feasibility", "auto")
     if feasibility not in ("auto", True, False):
         raise InputError(f, f"{k}.feasibility", "auto, true or false", got=feasibility)
+    source = raw.get("hyperparameters_from")
+    if source is not None and (not isinstance(source, str) or where.earlier_steps.get(source) != "surrogate"):
+        earlier = [n for n, kind in where.earlier_steps.items() if kind == "surrogate"]
+        raise InputError(
+            f, f"{k}.hyperparameters_from", f"an earlier surrogate step ({', '.join(earlier) or 'none'})",
+            got=source,
+        )
     return SurrogateOptions(
         data,
         method,
@@ -186,6 +199,7 @@ def parse_surrogate_options(raw: Mapping[str, Any], where: OptionContext) -> Sur
         loo_points,
         float(strong),
         {True: "true", False: "false"}.get(feasibility, "auto"),
+        source,
     )
 
 
@@ -295,12 +309,17 @@ class SurrogateStep(Step):
             )
         XF, flag = feasibility_data(ctx, o.data)
         with_feasibility = o.feasibility == "true" or (o.feasibility == "auto" and bool((flag == 0).any()))
-        digest = data_hash(X, Y, vars(o)) + (
+        surfaces = build_surfaces(o, ctx.space.lower, ctx.space.upper)
+        kept, source_hash = {}, None
+        if o.hyperparameters_from is not None:
+            source, source_hash = load_surfaces(ctx, o.hyperparameters_from, f"pipeline.{self.name}")
+            kept = kept_hyperparameters(surfaces, source)
+        digest = data_hash(X, Y, {**vars(o), "source": source_hash}) + (
             data_hash(XF, {"flag": flag}, None)[:8] if with_feasibility else ""
         )
         saved = ctx.load_artifact(self.name, inputs_hash=digest)
         if saved is None:
-            surfaces = build_surfaces(o, ctx.space.lower, ctx.space.upper).fit(X, Y)
+            surfaces = surfaces.fit(X, Y, hyperparameters=kept)
             if with_feasibility:
                 add_feasibility(surfaces, XF, flag)
             quality = (
@@ -340,9 +359,25 @@ class SurrogateStep(Step):
                 for name in o.outputs
             },
             "correlation": saved["correlation"],
+            "hyperparameters_from": o.hyperparameters_from,
+            "kept_hyperparameters": sorted(kept),
             "feasibility_surface": "feasible" in surfaces.surfaces_,
             "n_feasibility_data": int(len(XF)) if with_feasibility else 0,
         }
+
+
+def kept_hyperparameters(surfaces: SurfaceSet, source: SurfaceSet) -> dict[str, list[float]]:
+    """Output -> trained correlation parameters of ``source`` for the Kriging outputs that ``surfaces``
+    (unfitted) fits by the same method with the same options."""
+    kept = {}
+    for name, method in surfaces.methods.items():
+        old = source.surfaces_.get(name) if hasattr(source, "surfaces_") else None
+        same = source.methods.get(name) == method and (source.options or {}).get(method) == (
+            surfaces.options or {}
+        ).get(method)
+        if method in ("kriging", "kpls") and same and hasattr(old, "theta_"):
+            kept[name] = list(old.theta_[0])
+    return kept
 
 
 def load_surfaces(ctx: StepContext, step_name: str, where_key: str) -> tuple[SurfaceSet, str]:

@@ -253,25 +253,22 @@ class Context:
         path.mkdir(parents=True, exist_ok=True)
         return path
 
+    def _artifact_key(self, step_name: str, inputs_hash: str) -> str:
+        """``inputs_hash`` qualified by the version of the step's code (:attr:`Step.version`)."""
+        kinds = {spec.name: spec.kind for spec in self.study.pipeline}
+        cls = step_class(kinds[step_name]) if step_name in kinds else None
+        return f"{inputs_hash}/v{cls.version}" if cls is not None else inputs_hash
+
     def save_artifact(self, step_name: str, obj: Any, *, inputs_hash: str) -> None:
         path = self.artifact_dir(step_name) / "artifact.pkl"
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        key = self._artifact_key(step_name, inputs_hash)
         with open(tmp, "wb") as handle:
-            pickle.dump({"inputs_hash": inputs_hash, "object": obj}, handle, protocol=pickle.HIGHEST_PROTOCOL)
+            pickle.dump({"inputs_hash": key, "object": obj}, handle, protocol=pickle.HIGHEST_PROTOCOL)
         os.replace(tmp, path)
 
     def load_artifact(self, step_name: str, *, inputs_hash: str) -> Any | None:
-        path = self.results_dir / ARTIFACTS_DIR / step_name / "artifact.pkl"
-        if not path.is_file():
-            return None
-        try:
-            with open(path, "rb") as handle:
-                saved = pickle.load(handle)  # noqa: S301 - our own file in the campaign folder
-        except Exception:  # a truncated or stale artifact is recomputed, not fatal
-            return None
-        if not isinstance(saved, dict) or saved.get("inputs_hash") != inputs_hash:
-            return None
-        return saved.get("object")
+        return read_artifact(self.results_dir, step_name, self._artifact_key(step_name, inputs_hash))
 
     def log_plain(self, message: str) -> None:
         print(message, file=sys.stderr, flush=True)
@@ -279,6 +276,26 @@ class Context:
     def log(self, message: str) -> None:
         if not self.options.quiet:
             print(f"{self.study.name}: {message}", file=sys.stderr, flush=True)
+
+
+def read_artifact(results_dir: Path, step_name: str, key: str, *, any_version: bool = False) -> Any | None:
+    """The artifact object saved for ``step_name`` under ``key`` (with ``any_version``: ``key`` being
+    the inputs hash, by whichever version of the step), else ``None``. A truncated or stale artifact
+    is recomputed, not fatal."""
+    path = Path(results_dir) / ARTIFACTS_DIR / step_name / "artifact.pkl"
+    if not path.is_file():
+        return None
+    try:
+        with open(path, "rb") as handle:
+            saved = pickle.load(handle)  # noqa: S301 - our own file in the campaign folder
+    except Exception:
+        return None
+    if not isinstance(saved, dict):
+        return None
+    found = str(saved.get("inputs_hash"))
+    if found != key and not (any_version and found.startswith(f"{key}/v")):
+        return None
+    return saved.get("object")
 
 
 def _now() -> str:

@@ -116,3 +116,28 @@ def test_selections_survive_a_new_run(tmp_path):
     assert after["selections"] == before["selections"]
     assert after["last_selection"] == before["last_selection"]
     assert json.loads((results / "summary.json").read_text())["selections"] == before["selections"]
+
+
+def test_artifacts_of_another_step_version_are_recomputed(tmp_path, monkeypatch):
+    """A campaign made by a version of the optimise step whose results differ (``Step.version``) has
+    its searches redone; the other steps' artifacts are reused."""
+    import workflows.search.hybrid as hybrid_module
+    from workflows.steps.optimise import OptimiseStep
+
+    path = tmp_path / "study.yaml"
+    path.write_text(textwrap.dedent(POLICE_LIKE), encoding="utf-8")
+    results = tmp_path / "r"
+    run_pipeline(load_study(path), results, OPTS)
+    calls = []
+    original = hybrid_module.hybrid_minimize
+
+    def counting(*args, **kwargs):
+        calls.append(1)
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr("workflows.steps.optimise.hybrid_minimize", counting)
+    run_pipeline(load_study(path), results, OPTS)
+    assert calls == []  # same version: both searches reused
+    monkeypatch.setattr(OptimiseStep, "version", "999")
+    run_pipeline(load_study(path), results, OPTS)
+    assert len(calls) >= 2  # both optimise steps searched again

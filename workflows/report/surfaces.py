@@ -33,15 +33,16 @@ def as_predictor(obj: Any) -> Predictor | None:
 
 class ArtifactReader:
     """Read-only access to a campaign folder's step artifacts, for ``study report`` outside a run
-    (the same files and hash check as :meth:`workflows.pipeline.Context.load_artifact`)."""
+    (the same files and inputs-hash check as :meth:`workflows.pipeline.Context.load_artifact`)."""
 
     def __init__(self, results_dir: Path) -> None:
         self.results_dir = Path(results_dir)
 
     def load_artifact(self, step_name: str, *, inputs_hash: str) -> Any | None:
-        from workflows.pipeline import Context
+        from workflows.pipeline import read_artifact
 
-        return Context.load_artifact(self, step_name, inputs_hash=inputs_hash)  # type: ignore[arg-type]
+        # the summary and the artifacts were written by the same run: any step version matches
+        return read_artifact(self.results_dir, step_name, inputs_hash, any_version=True)
 
 
 def load_predictors(ctx: Any, summary: Mapping[str, Any]) -> dict[str, Predictor]:

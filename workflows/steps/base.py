@@ -112,6 +112,9 @@ class Step(ABC):
     """Base class of a pipeline step. Subclasses set ``kind`` and implement the two methods."""
 
     kind: ClassVar[str]
+    # part of the key of the step's saved artifact: bump it when a code change alters what the step
+    # computes from the same inputs, so that campaigns made by earlier versions recompute it
+    version: ClassVar[str] = "1"
 
     def __init__(self, name: str, options: Any) -> None:
         self.name = name

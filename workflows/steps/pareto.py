@@ -99,6 +99,7 @@ class ParetoStep(Step):
     """NBI front on the surfaces; selected points simulated."""
 
     kind = "pareto"
+    version = "2"
 
     @classmethod
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> ParetoOptions:

@@ -36,6 +36,7 @@ class ParetoModelOptions:
 
 class ParetoModelStep(Step):
     kind = "pareto_model"
+    version = "2"
 
     @classmethod
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> ParetoModelOptions:

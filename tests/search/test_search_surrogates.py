@@ -164,3 +164,31 @@ def test_refit_nugget_floor_for_full_kriging_only(data):
     np.testing.assert_allclose(exact.predict(X)["b"], y, atol=1e-5)
     assert np.abs(smooth.predict(X)["b"] - y).max() > 1e-4  # regularised: no longer through the data
     np.testing.assert_array_equal(smooth.predict(X)["c"], exact.predict(X)["c"])
+
+
+def test_kriging_raises_the_nugget_when_smt_cannot_train(data, monkeypatch):
+    """SMT's failure on a numerically singular correlation matrix ("infinite likelihood", seen once on
+    the police data in a leave-one-out refit) is met by a thousandfold larger nugget, reported as
+    ``nugget_``, and used again in the leave-one-out refits; past ``max_nugget`` the error says so."""
+    from smt.surrogate_models import KRG
+
+    X, y, lower, upper = data
+    original = KRG.train
+    seen = []
+
+    def fragile(self):
+        seen.append(self.options["nugget"])
+        if self.options["nugget"] < 1e-12:
+            raise RuntimeError("Cannot train the model: infinite likelihood found")
+        return original(self)
+
+    monkeypatch.setattr(KRG, "train", fragile)
+    s = KrigingSurface(lower=lower, upper=upper).fit(X, y)
+    assert seen[:2] == pytest.approx([100 * np.finfo(float).eps, 1e5 * np.finfo(float).eps])
+    assert s.nugget_ == pytest.approx([1e5 * np.finfo(float).eps])
+    np.testing.assert_allclose(s.predict(X), y, atol=1e-5 * np.ptp(y))  # still interpolates
+    seen.clear()
+    loo = s.loo_predictions(max_points=3)
+    assert np.isfinite(loo).sum() == 3 and min(seen) == pytest.approx(1e5 * np.finfo(float).eps)
+    with pytest.raises(RuntimeError, match="max_nugget"):
+        KrigingSurface(lower=lower, upper=upper, max_nugget=1e-13).fit(X, y)

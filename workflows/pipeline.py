@@ -257,7 +257,8 @@ class Context:
         """``inputs_hash`` qualified by the version of the step's code (:attr:`Step.version`)."""
         kinds = {spec.name: spec.kind for spec in self.study.pipeline}
         cls = step_class(kinds[step_name]) if step_name in kinds else None
-        return f"{inputs_hash}/v{cls.version}" if cls is not None else inputs_hash
+        # version 1 keys are the bare hash, as before versions existed: those artifacts stay valid
+        return f"{inputs_hash}/v{cls.version}" if cls is not None and cls.version != "1" else inputs_hash
 
     def save_artifact(self, step_name: str, obj: Any, *, inputs_hash: str) -> None:
         path = self.artifact_dir(step_name) / "artifact.pkl"

@@ -314,7 +314,10 @@ class SurrogateStep(Step):
         if o.hyperparameters_from is not None:
             source, source_hash = load_surfaces(ctx, o.hyperparameters_from, f"pipeline.{self.name}")
             kept = kept_hyperparameters(surfaces, source)
-        digest = data_hash(X, Y, {**vars(o), "source": source_hash}) + (
+        hashed = vars(o) if source_hash is None else {**vars(o), "source": source_hash}
+        if o.hyperparameters_from is None:  # as before the option existed: those artifacts stay valid
+            hashed = {k: v for k, v in hashed.items() if k != "hyperparameters_from"}
+        digest = data_hash(X, Y, hashed) + (
             data_hash(XF, {"flag": flag}, None)[:8] if with_feasibility else ""
         )
         saved = ctx.load_artifact(self.name, inputs_hash=digest)

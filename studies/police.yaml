@@ -85,17 +85,18 @@ pipeline:
   # Section 7.5: a 600-sample Latin hypercube (the Quick start may use --samples for a short run), response
   # surfaces per output (KPLS for fuel, CO2 and NOx, full Kriging for EPNL: the cubic RBF of the thesis
   # missed the police optima by 4 % (fuel) and 10 % (EPNL)), the hybrid SAE + SQP search for each
-  # objective refined by simulation until the RSM error at the optimum is <= 0.5 % (docs/search.md),
-  # surfaces refitted on the DOE plus those refinement simulations (RBF for fuel: the KPLS mean is too
-  # rough at the finite-difference step for NBI's SLSQP), an NBI Pareto front fuel / EPNL on them,
-  # refined: every front point simulated per round (verify: 21) and the surfaces refitted until the RSM
-  # errors are <= 0.5 % or 60 more simulations are spent (docs/search.md), its interpolated model and
-  # the design picked at the accepted fuel increase, then the report.
+  # objective, refined by simulation in a trust region around the best simulated design until the RSM
+  # error at the optimum is <= 0.5 % for every output (docs/search.md), surfaces refitted on the DOE plus
+  # those refinement simulations (keeping the Kriging hyper-parameters of `rsm`; RBF for fuel: the KPLS
+  # mean is too rough at the finite-difference step for NBI's SLSQP), an NBI Pareto front fuel / EPNL on
+  # them, refined: every front point simulated per round (verify: 21) and the surfaces refitted until
+  # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
+  # picked at the accepted fuel increase, then the report.
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, refine: true}
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, refine: true}
-  - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 40}}
+  - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 60}}
   - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}, hyperparameters_from: rsm}
   - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
   - {name: front_model, step: pareto_model, pareto: front}

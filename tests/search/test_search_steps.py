@@ -432,3 +432,23 @@ def test_surrogate_keeps_hyperparameters_of_an_earlier_step(tmp_path, capsys):
     bad = text.replace("hyperparameters_from: rsm", "hyperparameters_from: more")
     assert main(["run", str(write(tmp_path, bad, "bad.yaml")), "--results", str(tmp_path / "b")]) == 2
     assert "pipeline.rsm2.hyperparameters_from" in capsys.readouterr().err
+
+
+def test_trust_region_starts_from_a_better_training_design(tmp_path):
+    """With the baseline at one of Branin's global minima (pi, 2.275) and a poor 10-sample surface, the
+    first verified optimum is worse than the baseline: the trust region is centred on the baseline (a
+    training design) and the reported optimum is within the threshold of Branin's minimum 0.397887."""
+    text = (
+        BRANIN.replace("samples: 30", "samples: 10")
+        .replace("x1: {bounds: [-5, 10], baseline: 0}", "x1: {bounds: [-5, 10], baseline: 3.141592653589793}")
+        .replace("x2: {bounds: [0, 15], baseline: 5}", "x2: {bounds: [0, 15], baseline: 2.275}")
+        .replace("refine: {max_error_pct: 0.5, budget: 25}", "refine: {budget: 40}")
+    )
+    path = write(tmp_path, text)
+    summary = run_pipeline(load_study(path), tmp_path / "r", RunOptions(jobs=1, quiet=True, progress=False))
+    ref = summary["steps"]["opt"]["refinement"]
+    assert ref["iterations"][0]["simulated_objective"] > 0.397887
+    assert ref["trust_region_start"]["source"] == "training data"
+    assert ref["trust_region_start"]["design"] == pytest.approx({"x1": np.pi, "x2": 2.275})
+    assert ref["converged"]
+    assert 0.397887 <= summary["steps"]["opt"]["simulated"]["f"] <= 0.397887 * 1.005

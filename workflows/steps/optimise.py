@@ -347,6 +347,7 @@ class OptimiseStep(Step):
                 "budget": o.refine.budget,
                 "strategy": o.refine.strategy,
                 "optimum_iteration": saved.get("optimum_iteration", len(saved["iterations"]) - 1),
+                "trust_region_start": saved.get("trust_region_start"),
                 "extra_simulations": saved["extra_simulations"],
                 "best_simulated": best_simulated(saved["iterations"], o.objective, o.sense),
                 "converged": saved["refine_converged"],
@@ -410,10 +411,13 @@ class OptimiseStep(Step):
         value = float(sim[o.objective])
         return -value if o.sense == "maximise" else value
 
-    def _refine_trust_region(self, ctx: StepContext, surfaces, res, iterations) -> tuple[int, bool, int, Any]:
+    def _refine_trust_region(
+        self, ctx: StepContext, surfaces, res, iterations
+    ) -> tuple[int, bool, int, Any, dict[str, Any]]:
         """Trust-region refinement (Alexandrov, Dennis, Lewis & Torczon, "A trust-region framework for
         managing the use of approximation models in optimization", Struct. Optim. 15, 1998): the best
-        simulated design so far is the centre; the surfaces, refitted on every simulation, are searched
+        simulated design so far is the centre (at first the verified optimum, or the best design of the
+        training data when that is better); the surfaces, refitted on every simulation, are searched
         in a box of half-width ``radius`` (unit cube) around it; the candidate is simulated and
         accepted as the new centre when its simulated objective is better. The ratio ``rho`` of
         simulated to predicted improvement resizes the box (``rho < 0.25``: halve; ``rho > 0.75`` with
@@ -421,21 +425,41 @@ class OptimiseStep(Step):
         is within the threshold and its simulated objective is better than the centre's, or worse by
         less than the same threshold (the surfaces are right where their optimum is and agree with the
         best simulation): that candidate is the optimum. Stopped unconverged when the budget is spent
-        or the box is below 1e-3; the optimum is then the centre (the best simulated design)."""
+        or the box is below 1e-3; the optimum is then the centre (the best simulated candidate; the
+        best candidate when none beat the training data, whose best design ``trust_region_start``
+        names)."""
         o: OptimiseOptions = self.options
         r = o.refine
         rng = np.random.default_rng(o.search.seed)
         sign = -1.0 if o.sense == "maximise" else 1.0
-        centre, radius, used = 0, r.trust_radius, 0
-        iterations[0]["refinement_error_pct"] = refinement_error_pct(iterations[0], surfaces)
-        iterations[0]["trust_region"] = {"radius": None, "ratio": None, "accepted": True}
+        radius, used = r.trust_radius, 0
         first = iterations[0]
-        if np.isfinite(self._merit(first)) and first["refinement_error_pct"] <= r.max_error_pct:
-            return used, True, 0, res
+        first["refinement_error_pct"] = refinement_error_pct(first, surfaces)
+        first["trust_region"] = {"radius": None, "ratio": None, "accepted": True}
+        # the centre: the best simulated design, the training data's best when it beats the first optimum
+        # (a DOE design, e.g. the baseline, can be better than the surfaces' optimum where they are poor)
+        c, centre = first, 0
+        data_best = self._best_training(ctx)
+        if data_best is not None and self._merit(data_best) < self._merit(first):
+            c, centre = data_best, None
+            first["trust_region"]["accepted"] = False
+            start = {"source": "training data", "design": data_best["design"],
+                     "simulated_objective": data_best["simulated"][o.objective]}
+        else:
+            start = {"source": "search"}
+
+        def agrees(it, centre_it) -> bool:
+            tolerance = r.max_error_pct / 100.0 * abs(self._merit(centre_it))
+            merit = self._merit(it)
+            return bool(np.isfinite(merit) and merit <= self._merit(centre_it) + tolerance)
+
+        if agrees(first, c) and first["refinement_error_pct"] <= r.max_error_pct:
+            return used, True, 0, res, start
         while True:
-            c = iterations[centre]
             if used >= r.budget or radius < 1e-3:
-                return used, False, centre, res
+                if centre is None:  # no candidate beat the training data: report the best candidate
+                    centre = min(range(len(iterations)), key=lambda i: self._merit(iterations[i]))
+                return used, False, centre, res, start
             xc = ctx.space.as_vector(c["design"])
             used += self._infill(ctx, rng, xc, min(r.infill, r.budget - used - 1), min(r.radius, radius))
             surfaces = refit_with_step(
@@ -467,18 +491,29 @@ class OptimiseStep(Step):
             elif ratio > 0.75 and step >= 0.9 * radius:
                 radius = min(2.0 * radius, 0.5)
             iterations.append(it)
-            tolerance = r.max_error_pct / 100.0 * abs(self._merit(c))
-            agrees = np.isfinite(self._merit(it)) and self._merit(it) <= self._merit(c) + tolerance
+            converged = agrees(it, c) and it["refinement_error_pct"] <= r.max_error_pct
             if accepted:
-                centre = len(iterations) - 1
+                c, centre = it, len(iterations) - 1
             ctx.log(
                 f"{self.name}: trust region {len(iterations) - 1}: radius {it['trust_region']['radius']:.3g},"
                 f" "
                 f"simulated {o.objective} {(it['simulated'] or {}).get(o.objective)}, "
                 f"{'accepted' if accepted else 'rejected'}, criterion {it['refinement_error_pct']:.3g} %"
             )
-            if agrees and it["refinement_error_pct"] <= r.max_error_pct:
-                return used, True, len(iterations) - 1, res
+            if converged:
+                return used, True, len(iterations) - 1, res, start
+
+    def _best_training(self, ctx: StepContext) -> dict[str, Any] | None:
+        """The best design of the surfaces' training data by :meth:`_merit` (design, simulated outputs)."""
+        o: OptimiseOptions = self.options
+        best, best_merit = None, float("inf")
+        for step in ctx.study.step(o.search.surrogate).options.data:
+            for rec in ctx.records(step=step):
+                entry = {"design": rec.design, "simulated": simulated_outputs(rec)}
+                merit = self._merit(entry) if o.objective in (entry["simulated"] or {}) else float("inf")
+                if merit < best_merit:
+                    best, best_merit = entry, merit
+        return best
 
     def _compute(self, ctx: StepContext, surfaces) -> dict[str, Any]:
         o: OptimiseOptions = self.options
@@ -488,15 +523,16 @@ class OptimiseStep(Step):
             f"{self.name}: {o.objective} optimum predicted {iterations[-1]['predicted'][o.objective]:.6g}, "
             f"simulated {(iterations[-1]['simulated'] or {}).get(o.objective)}"
         )
-        used, converged, optimum = 0, False, 0
+        used, converged, optimum, start = 0, False, 0, None
         if o.refine is not None and o.refine.strategy == "global":
             used, converged, res = self._refine_global(ctx, surfaces, res, iterations)
             optimum = len(iterations) - 1
         elif o.refine is not None:
-            used, converged, optimum, res = self._refine_trust_region(ctx, surfaces, res, iterations)
+            used, converged, optimum, res, start = self._refine_trust_region(ctx, surfaces, res, iterations)
         return {
             "iterations": iterations,
             "optimum_iteration": optimum,
+            "trust_region_start": start,
             "extra_simulations": used,
             "refine_converged": converged,
             "search": {

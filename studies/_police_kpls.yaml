@@ -1,0 +1,104 @@
+# Police (law-enforcement) mission of the reference thesis, chapter 7 (Goulos 2012, sections 7.4-7.5):
+# Bo105-like aircraft (Table 7.1) with two Allison 250-C20B (Table 7.2), baseline mission of Table 7.3
+# (studies/missions/police.yaml: geography reconstructed and documented there), and the 14 design
+# variables of Table 7.6 (3 airspeeds, 3 altitudes, 8 waypoint latitudes).
+#
+# Ties ("[-]" in Table 7.6: the value is the same variable as the row above):
+#   climb 1 altitude -> cruise 1 altitude; descent 1 airspeed -> loiter 1, cruise 2, loiter 2 airspeeds;
+#   descent 1 altitude -> loiter 1, cruise 2, loiter 2 altitudes; climb 2 altitude -> cruise 3 altitude.
+# Fixed (italic in Table 7.6): take-off 65 kt / 1000 ft, climb airspeeds 80 kt, descent 2 100 kt / 1000 ft,
+# landing 35 kt, climb and descent rates 1000 / 750 ft/min (section 7.2.1); they are in the mission file.
+#
+# Waypoint corridors: the 4 intermediate waypoints of cruises 1 and 3 lie on the straight lines of the
+# baseline (roughly east-west legs between Myttinge and the city); their latitudes may move +-0.04 deg
+# (+-4.4 km) north or south: a lateral corridor wide enough to route around the populated area below
+# (the thesis does not give its bounds, Fig. 7.3 a shows corridors of this kind).
+#
+# Populated area (for the noise model, when configured): Saltsjo-Boo / Orminge in Nacka, a suburb under
+# the baseline cruise legs, circle of 2 km radius centred on 59.3130 N, 18.2700 E.
+name: police
+description: >
+  Bo105-like police mission (thesis chapter 7, Tables 7.3, 7.6): Myttinge -> two orbits over central
+  Stockholm -> Myttinge; 14 design variables; fuel, emissions (and ground noise) trade-offs.
+adapter:
+  name: rotorcraft-mission
+  config:
+    aircraft: aircraft/bo105.yaml
+    mission: missions/police.yaml
+    noise: noise/police.yaml         # populated area(s) for EPNL (documented in that file)
+    numerics: {time_step_s: 5, dynamic_time_step_s: 1, geodesy: wgs84, decks: true}
+variables:
+  climb1_alt_ft:
+    bounds: [1000, 2000]
+    baseline: 1500
+    units: ft
+    drives: [climb1.altitude_ft, cruise1.altitude_ft]
+    description: climb 1 / cruise 1 altitude AGL
+  cruise1_speed_kt:
+    bounds: [80, 140]
+    baseline: 120
+    units: kt
+    drives: [cruise1.airspeed_kt]
+    description: cruise 1 airspeed
+  loiter_speed_kt:
+    bounds: [40, 80]
+    baseline: 60
+    units: kt
+    drives: [descent1.airspeed_kt, loiter1.airspeed_kt, cruise2.airspeed_kt, loiter2.airspeed_kt]
+    description: descent 1 / loiter 1 / cruise 2 / loiter 2 airspeed
+  loiter_alt_ft:
+    bounds: [700, 1500]
+    baseline: 1000
+    units: ft
+    drives: [descent1.altitude_ft, loiter1.altitude_ft, cruise2.altitude_ft, loiter2.altitude_ft]
+    description: descent 1 / loiter 1 / cruise 2 / loiter 2 altitude AGL
+  climb2_alt_ft:
+    bounds: [1000, 2000]
+    baseline: 1500
+    units: ft
+    drives: [climb2.altitude_ft, cruise3.altitude_ft]
+    description: climb 2 / cruise 3 altitude AGL
+  cruise3_speed_kt:
+    bounds: [80, 140]
+    baseline: 120
+    units: kt
+    drives: [cruise3.airspeed_kt]
+    description: cruise 3 airspeed
+  c1_wp1_lat_deg: {bounds: [59.2620, 59.3420], baseline: 59.3020, units: deg, drives: ["cruise1.waypoints[0].lat_deg"]}
+  c1_wp2_lat_deg: {bounds: [59.2680, 59.3480], baseline: 59.3080, units: deg, drives: ["cruise1.waypoints[1].lat_deg"]}
+  c1_wp3_lat_deg: {bounds: [59.2740, 59.3540], baseline: 59.3140, units: deg, drives: ["cruise1.waypoints[2].lat_deg"]}
+  c1_wp4_lat_deg: {bounds: [59.2800, 59.3600], baseline: 59.3200, units: deg, drives: ["cruise1.waypoints[3].lat_deg"]}
+  c3_wp1_lat_deg: {bounds: [59.2900, 59.3700], baseline: 59.3300, units: deg, drives: ["cruise3.waypoints[0].lat_deg"]}
+  c3_wp2_lat_deg: {bounds: [59.2815, 59.3615], baseline: 59.3215, units: deg, drives: ["cruise3.waypoints[1].lat_deg"]}
+  c3_wp3_lat_deg: {bounds: [59.2730, 59.3530], baseline: 59.3130, units: deg, drives: ["cruise3.waypoints[2].lat_deg"]}
+  c3_wp4_lat_deg: {bounds: [59.2645, 59.3445], baseline: 59.3045, units: deg, drives: ["cruise3.waypoints[3].lat_deg"]}
+outputs:
+  fuel_kg: {units: kg, sense: minimise}
+  co2_kg: {units: kg, sense: minimise}
+  nox_kg: {units: kg, sense: minimise}
+  epnl_db: {units: dB, sense: minimise}
+  mission_time_s: {units: s}
+  range_km: {units: km}
+  max_power_kW: {units: kW}
+  fuel_iterations: {units: "-"}
+pipeline:
+  # Section 7.5: a 600-sample Latin hypercube (the Quick start may use --samples for a short run), response
+  # surfaces per output (KPLS for fuel, CO2 and NOx, full Kriging for EPNL: the cubic RBF of the thesis
+  # missed the police optima by 4 % (fuel) and 10 % (EPNL)), the hybrid SAE + SQP search for each
+  # objective, refined by simulation in a trust region around the best simulated design until the RSM
+  # error at the optimum is <= 0.5 % for every output (docs/search.md), surfaces refitted on the DOE plus
+  # those refinement simulations (keeping the Kriging hyper-parameters of `rsm`; RBF for fuel: the KPLS
+  # mean is too rough at the finite-difference step for NBI's SLSQP), an NBI Pareto front fuel / EPNL on
+  # them, refined: every front point simulated per round (verify: 21) and the surfaces refitted until
+  # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
+  # picked at the accepted fuel increase, then the report.
+  - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
+  - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
+  - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, refine: true}
+  - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, refine: true}
+  - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 60}}
+  - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}, hyperparameters_from: rsm}
+  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
+  - {name: front_model, step: pareto_model, pareto: front}
+  - {name: pick, step: select, pareto_model: front_model, accept_fuel_increase_pct: 3}
+  - {name: report, step: report, contour: {output: fuel_kg, x: cruise1_speed_kt, y: loiter_speed_kt}}   # Fig. 7.4-style fuel surface

@@ -53,9 +53,10 @@ pipeline:
   # missed the police optima by 4 % (fuel) and 10 % (EPNL)), the hybrid SAE + SQP search for each
   # objective, refined by simulation in a trust region around the best simulated design until the RSM
   # error at the optimum is <= 0.5 % for every output (docs/search.md), surfaces refitted on the DOE plus
-  # those refinement simulations (keeping the Kriging hyper-parameters of `rsm`; RBF for fuel: the KPLS
-  # mean is too rough at the finite-difference step for NBI's SLSQP), an NBI Pareto front fuel / EPNL on
-  # them, refined: every front point simulated per round (verify: 21) and the surfaces refitted until
+  # those refinement simulations (full Kriging for EPNL, keeping the hyper-parameters of `rsm`; cubic RBF
+  # for the others: with KPLS fuel NBI's SLSQP stalls on the rough mean, and front simulations held out
+  # were predicted better by RBF than by KPLS, docs/search.md), an NBI Pareto front fuel / EPNL on them,
+  # refined: every front point simulated per round (verify: 21) and the surfaces refitted until
   # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
   # picked at the accepted fuel increase, then the report.
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 2}
@@ -63,7 +64,7 @@ pipeline:
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, refine: true}
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, refine: true}
   - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 60}}
-  - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}, hyperparameters_from: rsm}
+  - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {epnl_db: kriging}, hyperparameters_from: rsm}
   - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, accept_fuel_increase_pct: 3}

@@ -241,7 +241,7 @@ class OptimiseStep(Step):
     """Hybrid SAE + SLSQP search of one objective on the surfaces, verified by simulation."""
 
     kind = "optimise"
-    version = "2"
+    version = "3"
 
     @classmethod
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> OptimiseOptions:

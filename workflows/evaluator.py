@@ -425,4 +425,7 @@ def local_cluster(n_workers: int = 2, *, host: str = "127.0.0.1"):
         host=host,
         dashboard_address=None,
         scheduler_port=0,
+        # the scheduler's HTTP server (health routes; no dashboard) on a free port too: left to itself it
+        # tries the fixed port 8787 first
+        scheduler_kwargs={"dashboard": False, "dashboard_address": f"{host}:0"},
     )

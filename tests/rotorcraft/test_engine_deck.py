@@ -2,7 +2,6 @@
 envelope 0-3000 m, Mach 0-0.25, ISA-20..+30 K, idle .. maximum contingency), cache behaviour."""
 
 import dataclasses
-import os
 from pathlib import Path
 
 import numpy as np
@@ -53,9 +52,12 @@ def test_deck_is_smooth_along_power(plants):
     assert np.all(slope > 0)
 
 
-def test_deck_rebuilt_when_the_definition_changes():
+def test_deck_rebuilt_when_the_definition_changes(tmp_path, monkeypatch):
+    # a cache of its own: in a shared one (ROTORSTUDY_CACHE_DIR kept between runs) the changed engine's
+    # deck is already there from an earlier run and nothing is rebuilt
+    cache = tmp_path / "decks"
+    monkeypatch.setenv("ROTORSTUDY_CACHE_DIR", str(cache))
     engine = load_engine(ENGINES / "turmo-ivc.yaml")          # the Turmo deck builds fastest
-    cache = Path(os.environ["ROTORSTUDY_CACHE_DIR"])
     EngineDeck.for_engine(engine)
     before = set(cache.glob("engine-*.npz"))
     again = EngineDeck.for_engine(engine)                    # unchanged: loaded, no new file

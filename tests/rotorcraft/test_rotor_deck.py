@@ -60,9 +60,12 @@ def test_ground_effect_deck_matches_direct_trim():
     assert np.all(d["power_required_W"][both] < oge["power_required_W"][both])
 
 
-def test_deck_rebuilds_when_the_aircraft_changes(monkeypatch):
+def test_deck_rebuilds_when_the_aircraft_changes(monkeypatch, tmp_path):
     from simulators.rotorcraft import rotor_deck
 
+    # a cache of its own: in a shared one (ROTORSTUDY_CACHE_DIR kept between runs) both decks are already
+    # there from an earlier run and nothing is built
+    monkeypatch.setenv("ROTORSTUDY_CACHE_DIR", str(tmp_path / "decks"))
     # a coarse deck keeps this test fast; the coarse settings are part of the cache key
     monkeypatch.setattr(rotor_deck, "N_WEIGHT", 4)
     monkeypatch.setattr(rotor_deck, "N_MACH", 2)

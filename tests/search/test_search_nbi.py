@@ -14,7 +14,12 @@ import pytest
 from workflows.search.nbi import NBI, lattice_for, nondominated, simplex_lattice, spacing_cv
 from workflows.search.pareto_model import ParetoModel
 from workflows.search.problem import Problem
+from workflows.search.sae import SAE
 from workflows.search.selection import SelectionError, select_accepted_increase, select_trade
+
+# The anchor searches are stochastic (SAE): seeded, so that every run checks the same fronts. The tests
+# pass for any seed tried (0-59), so the seed is not tuned to them.
+ANCHOR_SAE = SAE(seed=3)
 
 
 def convex(X):
@@ -34,7 +39,7 @@ def zdt3(X):
 
 @pytest.fixture(scope="module")
 def convex_front():
-    return NBI().solve(Problem(np.full(5, -1.0), np.full(5, 2.0), convex))
+    return NBI(anchor_sae=ANCHOR_SAE).solve(Problem(np.full(5, -1.0), np.full(5, 2.0), convex))
 
 
 def test_convex_front_exact_and_even(convex_front):
@@ -50,7 +55,7 @@ def test_convex_front_exact_and_even(convex_front):
 
 
 def test_concave_front():
-    r = NBI().solve(Problem(np.full(3, -4.0), np.full(3, 4.0), fonseca))
+    r = NBI(anchor_sae=ANCHOR_SAE).solve(Problem(np.full(3, -4.0), np.full(3, 4.0), fonseca))
     X, F = r.X, r.F
     a = 1 / np.sqrt(3)
     assert len(F) >= 19
@@ -62,7 +67,7 @@ def test_concave_front():
 
 
 def test_disconnected_front_reports_dominated_and_infeasible():
-    r = NBI().solve(Problem(np.zeros(4), np.ones(4), zdt3))
+    r = NBI(anchor_sae=ANCHOR_SAE).solve(Problem(np.zeros(4), np.ones(4), zdt3))
     F = r.F
     f1 = F[:, 0]
     np.testing.assert_allclose(F[:, 1], 1 - np.sqrt(f1) - f1 * np.sin(10 * np.pi * f1), atol=1e-6)
@@ -97,7 +102,7 @@ def test_constrained_nbi_respects_output_constraint():
     p = Problem(
         np.full(3, -1.0), np.full(3, 2.0), convex, constraints=lambda X: convex(X)[:, :1] - 0.5, n_constr=1
     )
-    r = NBI(n_points=11).solve(p)
+    r = NBI(n_points=11, anchor_sae=ANCHOR_SAE).solve(p)
     F = r.F
     assert F[:, 0].max() <= 0.5 + 1e-6
     np.testing.assert_allclose(np.sqrt(F[:, 0]) + np.sqrt(F[:, 1]), 1.0, atol=1e-5)
@@ -152,7 +157,7 @@ def test_selection_by_accepted_increase(shifted_model):
 def test_three_objectives_cover_the_pareto_triangle():
     """f_i = |x - e_i|^2: the Pareto set is the triangle conv(e_1, e_2, e_3) (x >= 0, sum x = 1)."""
     c = np.eye(3)
-    r = NBI(n_points=15).solve(
+    r = NBI(n_points=15, anchor_sae=ANCHOR_SAE).solve(
         Problem(
             np.full(3, -1.0),
             np.full(3, 2.0),

@@ -7,6 +7,7 @@ front f2 = 1 - sqrt(f1). Branin: global minimum 0.397887 (Dixon & Szego 1978).""
 from __future__ import annotations
 
 import json
+import shutil
 import textwrap
 
 import numpy as np
@@ -51,6 +52,14 @@ def zdt_run(tmp_path_factory):
     results = tmp / "results"
     summary = run_pipeline(load_study(path), results, RunOptions(jobs=1, quiet=True, progress=False))
     return path, results, summary
+
+
+def copy_of(results, tmp_path):
+    """A copy of the module's campaign for a test that adds to it (a run, a selection), so that the other
+    tests of ``zdt_run`` see the same campaign whatever order they run in."""
+    target = tmp_path / "results"
+    shutil.copytree(results, target)
+    return target
 
 
 def test_surrogate_entry_and_correlation(zdt_run):
@@ -113,8 +122,9 @@ def test_selection_in_pipeline(zdt_run):
     assert sel["pareto_model_error_pct"]["rms"] < 5.0
 
 
-def test_resume_repeats_no_search_or_simulation(zdt_run, monkeypatch):
+def test_resume_repeats_no_search_or_simulation(zdt_run, monkeypatch, tmp_path):
     path, results, first = zdt_run
+    results = copy_of(results, tmp_path)
 
     def boom(*a, **k):
         raise AssertionError("a search was repeated")
@@ -128,8 +138,9 @@ def test_resume_repeats_no_search_or_simulation(zdt_run, monkeypatch):
     assert second["steps"]["pick"]["simulated"] == first["steps"]["pick"]["simulated"]
 
 
-def test_study_select_command(zdt_run, capsys):
+def test_study_select_command(zdt_run, capsys, tmp_path):
     path, results, _ = zdt_run
+    results = copy_of(results, tmp_path)  # the selection simulates a design: it must not reach zdt_run
     code = main(["select", str(path), "--results", str(results), "--accept-increase", "f1=0.2"])
     out = capsys.readouterr().out
     assert code == 0 and "Pareto-model RMS relative error" in out

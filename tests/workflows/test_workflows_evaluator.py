@@ -14,7 +14,11 @@ from workflows.evaluator import EvaluationTimeout, Progress, _call_with_timeout,
 
 
 class Sleepy(Adapter):
+    """Sleeps ``t`` seconds, or with ``block`` set, waits until ``release`` is set (at most ``t``)."""
+
     name = "sleepy-test"
+    release = threading.Event()
+    finished = threading.Event()
 
     def check(self) -> None:
         pass
@@ -26,26 +30,38 @@ class Sleepy(Adapter):
         return {"f": Port("f")}
 
     def evaluate(self, design):
-        time.sleep(design["t"])
+        if design.get("block"):
+            type(self).release.wait(design["t"])
+            type(self).finished.set()
+        else:
+            time.sleep(design["t"])
         return Evaluation({"f": design["t"]})
 
 
 def test_timeout_in_a_worker_thread_abandons_the_evaluation():
+    """Off the main thread (no SIGALRM) the timeout hands back control while the evaluation is still
+    running: asserted on the evaluation's state, not on wall-clock time."""
     box = {}
+    Sleepy.release.clear()
+    Sleepy.finished.clear()
 
     def work():
-        t0 = time.perf_counter()
         try:
-            _call_with_timeout(Sleepy({}, base_dir="."), {"t": 5.0}, 0.2)
+            _call_with_timeout(Sleepy({}, base_dir="."), {"t": 60.0, "block": True}, 0.2)
         except EvaluationTimeout as error:
             box["error"] = str(error)
-        box["elapsed"] = time.perf_counter() - t0
-        box["fast"] = _call_with_timeout(Sleepy({}, base_dir="."), {"t": 0.01}, 2.0).outputs["f"]
+            box["evaluation_finished"] = Sleepy.finished.is_set()
+        box["fast"] = _call_with_timeout(Sleepy({}, base_dir="."), {"t": 0.01}, 30.0).outputs["f"]
 
     thread = threading.Thread(target=work)
     thread.start()
-    thread.join(10)
-    assert "abandoned" in box["error"] and box["elapsed"] < 2.0 and box["fast"] == 0.01
+    thread.join(30)
+    try:
+        assert not thread.is_alive(), "the timeout did not hand back control"
+        assert "abandoned" in box["error"] and box["evaluation_finished"] is False
+        assert box["fast"] == 0.01
+    finally:
+        Sleepy.release.set()  # let the abandoned evaluation end
 
 
 def test_progress_bar_shows_done_failed_remaining(capsys):

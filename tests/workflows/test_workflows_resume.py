@@ -25,7 +25,25 @@ ROOT = Path(__file__).resolve().parents[2]
 MODEL = """
 import json, os, time
 
+_waited = []
+
+
+def wait_for_peer(path, timeout_s=60.0):
+    # Once per process: sign in, then wait until another process has signed in too (or the timeout)
+    with open(path, "a") as handle:
+        handle.write(f"{os.getpid()}\\n")
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        with open(path) as handle:
+            if len(set(handle.read().split())) >= 2:
+                break
+        time.sleep(0.01)
+    _waited.append(True)
+
+
 def evaluate(inputs):
+    if os.environ.get("FD_BARRIER") and not _waited:
+        wait_for_peer(os.environ["FD_BARRIER"])
     time.sleep(float(os.environ.get("FD_SLEEP_S", "0")))
     f = sum(i * (inputs[f"x{i}"] - 0.5) ** 2 for i in range(1, 15))
     with open(os.environ["FD_COUNTER"], "a") as handle:   # one line per adapter call (O_APPEND)
@@ -61,8 +79,13 @@ def counted_study(tmp_path):
     return make
 
 
-def start(study: Path, results: Path, counter: Path, jobs: int, sleep_s: float) -> subprocess.Popen:
+def start(
+    study: Path, results: Path, counter: Path, jobs: int, sleep_s: float, barrier: Path | None = None
+) -> subprocess.Popen:
     env = {**os.environ, "FD_COUNTER": str(counter), "FD_SLEEP_S": str(sleep_s)}
+    env.pop("FD_BARRIER", None)
+    if barrier is not None:
+        env["FD_BARRIER"] = str(barrier)
     return subprocess.Popen(
         [
             sys.executable,
@@ -166,10 +189,14 @@ def test_sigkill_midway_then_resume(counted_study, tmp_path, monkeypatch):
 
 
 def test_two_processes_share_a_store(counted_study, tmp_path):
+    """Each process's first evaluation waits until the other one is evaluating too (a barrier file), so
+    that both are in the campaign at once however slowly either starts; how the designs are split
+    between them is left to the claims."""
     study = counted_study(100)
     results, counter = tmp_path / "shared", tmp_path / "calls.txt"
-    first = start(study, results, counter, jobs=1, sleep_s=0.01)
-    second = start(study, results, counter, jobs=1, sleep_s=0.01)
+    barrier = tmp_path / "barrier.txt"
+    first = start(study, results, counter, jobs=1, sleep_s=0.01, barrier=barrier)
+    second = start(study, results, counter, jobs=1, sleep_s=0.01, barrier=barrier)
     for process in (first, second):
         out, err = process.communicate(timeout=120)
         assert process.returncode == 0, err

@@ -86,5 +86,6 @@ def test_a_design_that_kills_dask_workers_fails_alone(tmp_path, write_study):
             if r.design["a"] > 0.9:
                 assert r.status == "failed" and "KilledWorker" in r.error
             else:
-                assert r.status == "ok" and r.outputs["f"] == pytest.approx(r.design["a"] + r.design["b"])
+                assert r.status == "ok", r.error
+                assert r.outputs["f"] == pytest.approx(r.design["a"] + r.design["b"])
     assert entry["failed"] == 1 and entry["ok"] == 10

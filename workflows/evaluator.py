@@ -275,8 +275,10 @@ class Evaluator:
         Submitted with ``client.submit`` and collected with ``distributed.as_completed`` rather than
         through joblib's dask backend: in joblib 1.6 the ``generator_unordered`` mode never returns when a
         task's worker dies (joblib sets the error on its future but never calls the completion callback
-        the generator waits for). Here a task that kept killing workers (``KilledWorker``) is a failed
-        outcome for its designs, and the campaign goes on."""
+        the generator waits for). A batch that kept killing workers (``KilledWorker``, which dask also
+        reports for the healthy tasks that shared the dying worker) is run again design by design,
+        each alone in a fresh local process (:func:`run_isolated`): the culprit fails, the others are
+        results, and the campaign goes on."""
         from distributed import as_completed
 
         client = self._dask_client()
@@ -307,6 +309,15 @@ class Evaluator:
                 future.release()
                 submit(batch, attempt + 1)
                 continue
+            elif type(future.exception()).__name__ == "KilledWorker":
+                # dask blames every task a dying worker held (a one-thread worker holds two): run each
+                # design of the batch alone in a fresh local process, so that only the culprit fails
+                outcomes = []
+                for key, inputs in batch:
+                    outcome = run_isolated(self.recipe, key, inputs, self.timeout_s)
+                    if outcome.status == "failed":
+                        outcome.error = f"KilledWorker on the cluster; run alone: {outcome.error}"
+                    outcomes.append(outcome)
             else:
                 error = future.exception() if status == "error" else None
                 now = time.time()

@@ -49,8 +49,10 @@ outputs:
   max_power_kW: {units: kW}
 pipeline:
   # Section 7.5: a 600-sample Latin hypercube (the Quick start may use --samples for a short run), response
-  # surfaces per output (KPLS for fuel, CO2 and NOx, full Kriging for EPNL: the cubic RBF of the thesis
-  # missed the police optima by 4 % (fuel) and 10 % (EPNL)), the hybrid SAE + SQP search for each
+  # surfaces per output (the thesis' cubic RBF, full Kriging for EPNL; on this DOE KPLS degenerated for
+  # fuel, CO2 and NOx: its COBYLA search ended at correlation parameters of ~0, a near-constant
+  # correlation that no longer interpolates, leave-one-out fuel 1.03 % against 0.74 % for the RBF, and
+  # the refinement could not converge on it, docs/search.md), the hybrid SAE + SQP search for each
   # objective, refined by simulation in a trust region around the best simulated design until the RSM
   # error at the optimum is <= 0.5 % for every output (docs/search.md), surfaces refitted on the DOE plus
   # those refinement simulations (full Kriging for EPNL, keeping the hyper-parameters of `rsm`; cubic RBF
@@ -60,7 +62,7 @@ pipeline:
   # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
   # picked at the accepted fuel increase, then the report.
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 2}
-  - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
+  - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {epnl_db: kriging}}
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, refine: true}
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, refine: true}
   - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 60}}

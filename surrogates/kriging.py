@@ -105,7 +105,24 @@ class KrigingSurface:
             self.models_.append(model)
             self.nugget_.append(nugget)
             self.theta_.append(np.asarray(model.optimal_theta, dtype=float).tolist())
+        self.warnings_ = [
+            self._theta_warning(theta, m) for theta, m in zip(self.theta_, self.models_, strict=True)
+        ]
         return self
+
+    @staticmethod
+    def _theta_warning(theta: list[float], model) -> str | None:
+        """A note when the search left the correlation parameters at SMT's bounds: all at the lower one
+        means a nearly constant correlation (the model then smooths instead of interpolating, and
+        refinement by simulation cannot make it exact); any at the upper one, a correlation too short
+        to reach the neighbouring samples."""
+        lower, upper = (float(b) for b in model.options["theta_bounds"])
+        t = np.asarray(theta, dtype=float)
+        if np.all(t <= 3.0 * lower):
+            return f"every correlation parameter at the lower bound {lower:g}: a near-constant correlation"
+        if np.any(t >= upper / 3.0):
+            return f"a correlation parameter at the upper bound {upper:g}: shorter than the sample spacing"
+        return None
 
     def _train(self, X_unit: np.ndarray, y: np.ndarray, theta0, hyper_opt: str, nugget: float | None):
         """A trained SMT model and the nugget it needed: ``nugget`` (SMT's default when None), raised

@@ -192,3 +192,14 @@ def test_kriging_raises_the_nugget_when_smt_cannot_train(data, monkeypatch):
     assert np.isfinite(loo).sum() == 3 and min(seen) == pytest.approx(1e5 * np.finfo(float).eps)
     with pytest.raises(RuntimeError, match="max_nugget"):
         KrigingSurface(lower=lower, upper=upper, max_nugget=1e-13).fit(X, y)
+
+
+def test_kriging_warns_when_the_correlation_parameters_sit_at_a_bound(data):
+    """Correlation parameters fixed at SMT's lower bound (1e-6) make a near-constant correlation that
+    no longer interpolates: the surface says so; trained ones on smooth data do not warn."""
+    X, y, lower, upper = data
+    fitted = KrigingSurface(lower=lower, upper=upper).fit(X, y)
+    assert fitted.warnings_ == [None]
+    flat = KrigingSurface(lower=lower, upper=upper, hyper_opt="NoOp", theta0=[1e-6] * 3).fit(X, y)
+    assert "lower bound" in flat.warnings_[0]
+    assert np.abs(flat.predict(X) - y).max() > 1e3 * np.abs(fitted.predict(X) - y).max()  # it smooths

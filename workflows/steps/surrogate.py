@@ -344,6 +344,11 @@ class SurrogateStep(Step):
         else:
             ctx.log(f"{self.name}: surfaces unchanged, reused")
         surfaces = saved["surfaces"]
+        for name in o.outputs:
+            note = getattr(surfaces.surfaces_[name], "warnings_", [None])[0]
+            if note:
+                method = surfaces.methods[name]
+                ctx.log(f"{self.name}: warning: {name} ({method}): {note}; compare method rbf")
         return {
             "artifact_hash": digest,
             "data": list(o.data),
@@ -356,6 +361,11 @@ class SurrogateStep(Step):
                     **(
                         {"nugget": surfaces.surfaces_[name].nugget_[0]}
                         if hasattr(surfaces.surfaces_[name], "nugget_")
+                        else {}
+                    ),
+                    **(
+                        {"hyperparameter_warning": surfaces.surfaces_[name].warnings_[0]}
+                        if getattr(surfaces.surfaces_[name], "warnings_", [None])[0]
                         else {}
                     ),
                 }

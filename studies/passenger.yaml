@@ -67,7 +67,7 @@ pipeline:
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, refine: true}
   - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, refine: {budget: 60}}
   - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {epnl_db: kriging}, hyperparameters_from: rsm}
-  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
+  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 150}}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, accept_fuel_increase_pct: 3}
   - {name: report, step: report, contour: {output: fuel_kg, x: cruise1_speed_kt, y: cruise2_speed_kt}}   # Fig. 7.4-style fuel surface

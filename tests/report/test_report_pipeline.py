@@ -27,8 +27,9 @@ outputs:
 pipeline:
   - {name: doe, step: doe, samples: 30, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
-  - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2}
-  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 7, verify: 3}
+  - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2, refine: {budget: 4}}
+  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 7, verify: 3,
+     refine: {budget: 6}}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.5}
   - {name: report, step: report, contour: {output: f2, x: x1, y: x2, resolution: 30}}
@@ -53,6 +54,11 @@ def test_report_step_writes_every_section_of_the_search_pipeline(zdt):
         assert f'<section id="{section}">' in html
     assert '<section id="map">' not in html            # the analytic adapter has no ground track
     assert "<td>this report</td>" in html and "SAE " in html and " generations" in html
+    # the refinements, with the counts of the summary
+    opt = summary["steps"]["f2_opt"]["refinement"]
+    assert "refinement (trust region" in html and f"{opt['extra_simulations']} extra simulations" in html
+    front = summary["steps"]["front"]["refinement"]
+    assert f"refined in {len(front['rounds'])} rounds with {front['extra_simulations']} extra" in html
     assert entry["figures"] == 2 * 4                    # scatter, contour, convergence, front; PNG + SVG
     assert (results / "report" / "figures" / "surface_rsm_f2.svg").is_file()
     assert (results / "report" / "tables" / "selection_pick.csv").is_file()

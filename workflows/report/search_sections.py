@@ -178,11 +178,16 @@ def optima_section(data: ReportData, log: Log) -> Section | None:
             notes.append(f"SAE {search.get('sae_generations', '?')} generations"
                          f" ({'converged' if search.get('sae_converged') else 'not converged'}), "
                          f"SLSQP {search.get('sqp_iterations', '?')} iterations")
-        refine = e.get("refine")
+        refine = e.get("refinement")
         if isinstance(refine, Mapping) and refine.get("extra_simulations") is not None:
-            notes.append(f"refinement: {refine['extra_simulations']} extra simulations, "
+            strategy = str(refine.get("strategy") or "global").replace("_", " ")
+            start = refine.get("trust_region_start") or {}
+            notes.append(f"refinement ({strategy}"
+                         + (", started from the best design of the training data"
+                            if start.get("source") == "training data" else "")
+                         + f"): {refine['extra_simulations']} extra simulations, "
                          f"{'converged' if refine.get('converged') else 'not converged'} to "
-                         f"{refine.get('max_error_pct', '?')} %")
+                         f"{refine.get('max_error_pct', '?')} % for every output")
         if e.get("status") not in (None, "ok"):
             notes.append(f"the simulated optimum is {e['status']}")
         if notes:
@@ -265,6 +270,16 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
             facts.append(f"{len(e['infeasible_subproblems'])} infeasible subproblems")
         if isinstance(e.get("spacing_cv"), int | float):
             facts.append(f"spacing coefficient of variation {e['spacing_cv']:.3f}")
+        refine = e.get("refinement")
+        if isinstance(refine, Mapping) and isinstance(refine.get("rounds"), list) and refine["rounds"]:
+            last = refine["rounds"][-1]
+            worst, rms_err = last.get("max_error_pct"), last.get("rms_error_pct")
+            state = "converged" if refine.get("converged") else "not converged"
+            facts.append(
+                f"refined in {len(refine['rounds'])} rounds with {refine.get('extra_simulations', '?')} "
+                f"extra simulations, {state} to {refine.get('max_error_pct', '?')} %"
+                + (f" (last round: largest RSM error {worst:.2f} %, RMS {rms_err:.2f} %)"
+                   if isinstance(worst, int | float) and isinstance(rms_err, int | float) else ""))
         blocks.append(Text(f"Step {st.name}: " + "; ".join(facts) + "."))
         a, b = objs[:2]
         pred = np.array([[p["predicted"].get(a, math.nan), p["predicted"].get(b, math.nan)] for p in points])

@@ -463,3 +463,25 @@ def test_trust_region_starts_from_a_better_training_design(tmp_path):
     assert ref["trust_region_start"]["design"] == pytest.approx({"x1": np.pi, "x2": 2.275})
     assert ref["converged"]
     assert 0.397887 <= summary["steps"]["opt"]["simulated"]["f"] <= 0.397887 * 1.005
+
+
+def test_front_points_better_than_an_optimum_are_reported(tmp_path):
+    """A simulated front point that beats an earlier optimise step's simulated optimum of the same
+    objective (same sense and constraints) is named in ``better_than_optima``; a worse one is not."""
+    from types import SimpleNamespace
+
+    from workflows.steps.pareto import better_than_optima
+
+    study = load_study(write(tmp_path, ZDT))
+    front = study.step("front").options
+    points = [
+        {"index": 0, "simulated": {"f1": 0.0, "f2": 0.9}},
+        {"index": 1, "simulated": {"f1": 1.0, "f2": 0.3}},
+        {"index": 2, "simulated": None},
+    ]
+    ctx = SimpleNamespace(study=study, summary={"f2_opt": {"simulated": {"f1": 0.2, "f2": 0.5}}})
+    (note,) = better_than_optima(ctx, front, points)
+    assert note == {"optimum_step": "f2_opt", "objective": "f2", "optimum_value": 0.5, "point": 1,
+                    "front_value": 0.3}
+    ctx.summary["f2_opt"]["simulated"]["f2"] = 0.2
+    assert better_than_optima(ctx, front, points) == []

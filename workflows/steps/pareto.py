@@ -25,7 +25,9 @@ last round); the surfaces it was solved on are saved with it and used by the ``p
 Summary entry: the anchors, utopia and nadir; per Pareto point its trade position, design, predicted
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error
 (Eq. 7.3); the infeasible subproblems (with SLSQP's message) and the number of dominated points
-filtered; the spacing coefficient of variation of the front. With ``refine``: ``refinement`` with
+filtered; the spacing coefficient of variation of the front; ``better_than_optima``: earlier optimise
+steps of a front objective whose simulated optimum a simulated front point beats (a local optimum).
+With ``refine``: ``refinement`` with
 the options, per round the front size, the points simulated, the largest and the RMS RSM error over
 them (criterion outputs) and the simulations added, the extra simulations and ``converged``.
 """
@@ -190,8 +192,15 @@ class ParetoStep(Step):
             "utopia": saved["utopia"],
             "nadir": saved["nadir"],
             "points": points,
+            "better_than_optima": better_than_optima(ctx, o, points),
             "artifact_hash": digest,
         }
+        for note in entry["better_than_optima"]:
+            ctx.log(
+                f"{self.name}: front point {note['point']} simulated {note['objective']} "
+                f"{note['front_value']:.6g}, better than the optimum of {note['optimum_step']} "
+                f"({note['optimum_value']:.6g}): that search found a local optimum"
+            )
         if o.refine is not None:
             r = o.refine
             entry["refinement"] = {
@@ -299,6 +308,31 @@ class ParetoStep(Step):
             "converged": converged,
             "surfaces": surfaces,
         }
+
+
+def better_than_optima(ctx: StepContext, o: ParetoOptions, points) -> list[dict[str, Any]]:
+    """Earlier ``optimise`` steps of one of the front's objectives (same sense and constraints) whose
+    simulated optimum a simulated front point beats: the search found a local optimum, and the user
+    should know that the front holds a better design for that objective."""
+    notes = []
+    for objective, sense in zip(o.objectives, o.senses, strict=True):
+        sign = -1.0 if sense == "maximise" else 1.0
+        sims = [(p["index"], p["simulated"][objective]) for p in points
+                if p.get("simulated") and objective in p["simulated"]]
+        if not sims:
+            continue
+        index, value = min(sims, key=lambda item: sign * item[1])
+        for spec in ctx.study.pipeline:
+            entry = ctx.summary.get(spec.name)
+            if (spec.kind != "optimise" or entry is None or not entry.get("simulated")
+                    or spec.options.objective != objective or spec.options.sense != sense
+                    or spec.options.search.constraints != o.search.constraints):
+                continue
+            optimum = float(entry["simulated"][objective])
+            if sign * value < sign * optimum:
+                notes.append({"optimum_step": spec.name, "objective": objective, "optimum_value": optimum,
+                              "point": index, "front_value": float(value)})
+    return notes
 
 
 def front_errors(front, chosen, records, surfaces, outputs) -> tuple[float, float, str | None]:

@@ -482,6 +482,20 @@ def test_front_points_better_than_an_optimum_are_reported(tmp_path):
     ctx = SimpleNamespace(study=study, summary={"f2_opt": {"simulated": {"f1": 0.2, "f2": 0.5}}})
     (note,) = better_than_optima(ctx, front, points)
     assert note == {"optimum_step": "f2_opt", "objective": "f2", "optimum_value": 0.5, "point": 1,
-                    "front_value": 0.3}
+                    "front_value": 0.3, "better_pct": pytest.approx(40.0)}
     ctx.summary["f2_opt"]["simulated"]["f2"] = 0.2
     assert better_than_optima(ctx, front, points) == []
+
+
+def test_front_points_within_a_refined_optimum_threshold_are_not_reported(tmp_path):
+    from types import SimpleNamespace
+
+    from workflows.steps.pareto import better_than_optima
+
+    text = ZDT.replace("objective: f2}", "objective: f2, refine: {max_error_pct: 0.5, budget: 2}}")
+    study = load_study(write(tmp_path, text))
+    ctx = SimpleNamespace(study=study, summary={"f2_opt": {"simulated": {"f2": 0.5}}})
+    close = [{"index": 0, "simulated": {"f1": 0.0, "f2": 0.4985}}]   # 0.3 % better: within 0.5 %
+    assert better_than_optima(ctx, study.step("front").options, close) == []
+    far = [{"index": 0, "simulated": {"f1": 0.0, "f2": 0.49}}]       # 2 % better
+    assert len(better_than_optima(ctx, study.step("front").options, far)) == 1

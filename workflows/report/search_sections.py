@@ -281,9 +281,12 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
                 + (f" (last round: largest RSM error {worst:.2f} %, RMS {rms_err:.2f} %)"
                    if isinstance(worst, int | float) and isinstance(rms_err, int | float) else ""))
         for note in e.get("better_than_optima") or []:
+            better = note.get("better_pct")
             facts.append(f"simulated front point {note['point']} has {note['objective']} "
                          f"{note['front_value']:.4g}, better than the optimum of {note['optimum_step']} "
-                         f"({note['optimum_value']:.4g}): that search found a local optimum")
+                         f"({note['optimum_value']:.4g}"
+                         + (f", by {better:.1f} %" if isinstance(better, int | float) else "")
+                         + "): that search found a local optimum")
         blocks.append(Text(f"Step {st.name}: " + "; ".join(facts) + "."))
         a, b = objs[:2]
         pred = np.array([[p["predicted"].get(a, math.nan), p["predicted"].get(b, math.nan)] for p in points])

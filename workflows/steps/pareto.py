@@ -26,7 +26,8 @@ Summary entry: the anchors, utopia and nadir; per Pareto point its trade positio
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error
 (Eq. 7.3); the infeasible subproblems (with SLSQP's message) and the number of dominated points
 filtered; the spacing coefficient of variation of the front; ``better_than_optima``: earlier optimise
-steps of a front objective whose simulated optimum a simulated front point beats (a local optimum).
+steps of a front objective whose simulated optimum a simulated front point beats by more than that
+step's refinement threshold (a local optimum).
 With ``refine``: ``refinement`` with
 the options, per round the front size, the points simulated, the largest and the RMS RSM error over
 them (criterion outputs) and the simulations added, the extra simulations and ``converged``.
@@ -329,9 +330,13 @@ def better_than_optima(ctx: StepContext, o: ParetoOptions, points) -> list[dict[
                     or spec.options.search.constraints != o.search.constraints):
                 continue
             optimum = float(entry["simulated"][objective])
-            if sign * value < sign * optimum:
+            # a refined optimum is only as exact as its threshold: differences within it are not news
+            refine = spec.options.refine
+            margin = abs(optimum) * (refine.max_error_pct / 100.0 if refine is not None else 0.0)
+            if sign * value < sign * optimum - margin:
                 notes.append({"optimum_step": spec.name, "objective": objective, "optimum_value": optimum,
-                              "point": index, "front_value": float(value)})
+                              "point": index, "front_value": float(value),
+                              "better_pct": 100.0 * abs(value - optimum) / abs(optimum) if optimum else None})
     return notes
 
 

@@ -61,10 +61,20 @@ _BASE_OUTPUTS = {
 
 
 def _file_digest(path: Path) -> str:
+    """Digest of a data file for the campaign key: of the parsed content for YAML (comments and layout
+    do not change results, so editing them keeps the campaign), of the bytes for anything else."""
     try:
-        return hashlib.sha256(path.read_bytes()).hexdigest()
+        data = path.read_bytes()
     except OSError:
         return "missing"
+    if path.suffix.lower() in (".yaml", ".yml"):
+        try:
+            parsed = yaml.safe_load(data.decode("utf-8"))
+        except (yaml.YAMLError, UnicodeDecodeError):
+            pass  # unreadable here: the bytes stand for it (the loader reports the error)
+        else:
+            data = json.dumps(parsed, sort_keys=True, default=str).encode()
+    return hashlib.sha256(data).hexdigest()
 
 
 class MissionAdapter(Adapter):
@@ -256,6 +266,13 @@ class MissionAdapter(Adapter):
                 files["engine"] = "unavailable"
         if isinstance(self.config.get("noise"), str):
             files["noise"] = _file_digest(self._path("noise"))
+        if self.config.get("noise") is not None:  # a hemisphere file named by the noise settings
+            try:
+                hemispheres = self._load_noise_settings().source.hemispheres
+            except (InputError, AttributeError):
+                hemispheres = None
+            if hemispheres is not None:
+                files["hemispheres"] = _file_digest(Path(hemispheres))
         return json.dumps({"adapter": self.name, "version": self.version, "config": self.config,
                            "files": files}, sort_keys=True, default=str)
 

@@ -2,6 +2,8 @@
 # Sources (cited per value):
 #   [T7.1]  Goulos (2012) thesis, Table 7.1 (shared/reference/thesis-tables.yaml: chapter7.rotorcraft)
 #   [PAD]   Padfield, Helicopter Flight Dynamics, 2nd ed. (2007), Chapter 4 appendix, Bo105 data set
+#           (recalled; geometry confirmed against NASA CR-3144 Table III-1, flap inertia 5.6 % above it:
+#           docs/validation.md "Rotor geometry against NASA CR-3144")
 #           (values as recalled by the author of this file; the data set was not available in any
 #           open source here, see shared/reference/public-data.md - check against the book)
 #   [PUB]   public type data, shared/reference/public-data.md and manufacturer brochures

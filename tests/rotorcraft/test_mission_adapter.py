@@ -141,8 +141,29 @@ def test_inputs_and_fingerprint(tmp_path):
     assert MissionAdapter(config, base_dir=tmp_path).fingerprint() != fp1
     engine = tmp_path / "engines" / "allison-250-c20b.yaml"
     fp2 = MissionAdapter(config, base_dir=tmp_path).fingerprint()
-    engine.write_text(engine.read_text() + "\n# edited\n")
+    engine.write_text(engine.read_text() + "\n# a comment changes no result: the campaign is kept\n")
+    assert MissionAdapter(config, base_dir=tmp_path).fingerprint() == fp2
+    aircraft = tmp_path / "aircraft" / "bo105.yaml"
+    aircraft.write_text(aircraft.read_text().replace("chord_m: 0.27 ", "chord_m: 0.28 "))
     assert MissionAdapter(config, base_dir=tmp_path).fingerprint() != fp2
+
+
+def test_a_hemisphere_file_is_part_of_the_fingerprint(tmp_path):
+    """Noise settings that name a hemisphere file: editing the file changes the campaign key."""
+    src = ROOT / "studies"
+    for folder in ("aircraft", "engines", "missions", "noise"):
+        shutil.copytree(src / folder, tmp_path / folder)
+    example = next((tmp_path / "noise").glob("*.csv"))
+    settings = tmp_path / "noise" / "with-file.yaml"
+    settings.write_text(
+        "areas:\n  - {name: boo, lat_deg: 59.3130, lon_deg: 18.2700, radius_m: 2000}\n"
+        f"source: {{hemispheres: {example.name}}}\n"
+    )
+    config = {"aircraft": "aircraft/bo105.yaml", "mission": "missions/police.yaml",
+              "noise": "noise/with-file.yaml"}
+    fp = MissionAdapter(config, base_dir=tmp_path).fingerprint()
+    example.write_text(example.read_text() + "\n")
+    assert MissionAdapter(config, base_dir=tmp_path).fingerprint() != fp
 
 
 @pytest.mark.slow

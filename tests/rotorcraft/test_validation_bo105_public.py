@@ -11,6 +11,11 @@ Each reference is a published figure that no part of the model was fitted to:
 - [AEHS] Aircraft Engine Historical Society, Allison/Rolls-Royce 250-B17F (Series II family engine):
   SFC 0.613 lb/shp-hr at take-off to 0.673 lb/shp-hr at 75 % cruise,
   http://enginehistory.org/GasTurbines/Allison/allison1.shtml
+- [CR3144] Heffley et al., "A compilation and analysis of helicopter handling qualities data",
+  NASA CR-3144 (1979), Table III-1 (BO-105C), as quoted in a public repository's aircraft definition
+  (a secondary quotation: no original copy was reachable): main rotor R 4.91 m, c 0.27 m, 4 blades,
+  twist -8 deg, shaft tilt 3 deg forward, 424 rpm, blade flap inertia 219.50 kg m^2; tail rotor 2
+  blades, R 0.95 m, c 0.18 m, gear ratio 5.24; tail arm 5.99 m (FS 335 - CG FS 99.15).
 """
 
 from pathlib import Path
@@ -77,3 +82,19 @@ def test_part_power_sfc_rise_matches_the_model_250_series_trend(bo105):
     ratio = op["sfc_kg_per_J"][1] / op["sfc_kg_per_J"][0]
     print(f"SFC(75 %) / SFC(100 %) = {ratio:.3f} (250-B17F: {0.673 / 0.613:.3f})")
     assert abs(ratio - 0.673 / 0.613) <= 0.05, ratio
+
+
+def test_geometry_matches_nasa_cr3144(bo105):
+    """The rotor geometry of studies/aircraft/bo105.yaml (thesis Table 7.1 and values recalled from
+    Padfield, marked [PAD]) against NASA CR-3144 Table III-1 [CR3144]. Not compared: the blade flap
+    inertia, ours 231.7 kg m^2 [PAD], is 5.6 % above CR-3144's 219.5 (docs/validation.md)."""
+    aircraft, _, _ = bo105
+    m, t = aircraft.main_rotor, aircraft.tail_rotor
+    assert (m.n_blades, t.n_blades) == (4, 2)
+    assert m.radius_m == pytest.approx(4.91, rel=1e-3) and m.chord_m == pytest.approx(0.27, rel=1e-3)
+    assert m.omega_rad_s == pytest.approx(424 * 2 * np.pi / 60, rel=1e-3)
+    assert np.degrees(m.twist_rad) == pytest.approx(-8.0, abs=0.01)
+    assert np.degrees(m.shaft_tilt_rad) == pytest.approx(3.0, abs=0.01)
+    assert t.radius_m == pytest.approx(0.95, rel=1e-3) and t.chord_m == pytest.approx(0.18, rel=0.01)
+    assert t.omega_rad_s == pytest.approx(5.24 * m.omega_rad_s, rel=0.005)   # gear ratio 5.24
+    assert t.arm_m == pytest.approx(335 * 0.0254 - 99.15 * 0.0254, rel=0.005)  # 5.99 m

@@ -485,6 +485,7 @@ class OptimiseStep(Step):
                 ratio = np.inf if actual_gain > 0 else -np.inf
             step = float(np.max(np.abs(ctx.space.to_unit(res.x[None])[0] - uc)))
             accepted = bool(actual_gain > 0)
+            radius_used = radius
             it["trust_region"] = {"radius": radius, "ratio": _finite(float(ratio)), "accepted": accepted}
             if ratio < 0.25:
                 radius *= 0.5
@@ -495,8 +496,7 @@ class OptimiseStep(Step):
             if accepted:
                 c, centre = it, len(iterations) - 1
             ctx.log(
-                f"{self.name}: trust region {len(iterations) - 1}: radius {it['trust_region']['radius']:.3g},"
-                f" "
+                f"{self.name}: trust region {len(iterations) - 1}: radius {radius_used:.3g}, "
                 f"simulated {o.objective} {(it['simulated'] or {}).get(o.objective)}, "
                 f"{'accepted' if accepted else 'rejected'}, criterion {it['refinement_error_pct']:.3g} %"
             )

@@ -1,0 +1,155 @@
+"""The ``optimise`` step's summary entry (:mod:`workflows.steps.optimise`): the verified optimum of one
+objective on the surfaces (thesis section 7.5.2), its search and, with ``refine``, the refinement."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from workflows.steps.results.base import BaselineRun, RecordRef, StepSummary
+from workflows.steps.results.codec import omitted_if_none
+
+
+@dataclass(frozen=True)
+class SearchSummary:
+    """The hybrid search's last run: the predicted objective (in the study's sense), whether the
+    optimum is feasible on the surfaces, the SAE generations / evaluations / convergence and the SQP
+    iterations / success / message."""
+
+    predicted_objective: float
+    feasible_on_surfaces: bool
+    sae_generations: int
+    sae_evaluations: int
+    sae_converged: bool
+    sqp_iterations: int
+    sqp_success: bool
+    sqp_message: str
+
+
+@dataclass(frozen=True)
+class SaeGeneration:
+    run: int
+    generation: int
+    best: float
+    step_length: float
+
+
+@dataclass(frozen=True)
+class SqpIteration:
+    iteration: int
+    objective: float
+    max_violation: float
+
+
+@dataclass(frozen=True)
+class SearchHistory:
+    """Convergence histories: the SAE's best objective per generation (``run`` > 0: restarts) and the
+    SQP objective and largest constraint violation per iteration."""
+
+    sae: list[SaeGeneration]
+    sqp: list[SqpIteration]
+
+
+@dataclass(frozen=True)
+class PolishedDesign:
+    """A design of the tie-break polish: variables, the surfaces' prediction, the simulated outputs
+    (None: failed) and, before the polish, its stored evaluation."""
+
+    design: dict[str, float]
+    predicted: dict[str, float]
+    simulated: dict[str, float] | None
+    record: RecordRef | None = omitted_if_none()
+
+
+@dataclass(frozen=True)
+class Polish:
+    """The lexicographic tie-break polish of the optimum (:mod:`workflows.search.tie_break`): the
+    tie-break outputs, the objective's tolerance and the tightest one reached, the designs before and
+    after it."""
+
+    tie_break: list[str]
+    tolerance: float
+    tolerance_reached: float | None
+    before: PolishedDesign
+    after: PolishedDesign
+
+
+@dataclass(frozen=True)
+class TrustRegionStart:
+    """Where the trust region started: ``search`` (the first verified optimum) or ``training data``
+    (its best design, with its simulated objective)."""
+
+    source: str
+    design: dict[str, float] | None = omitted_if_none()
+    simulated_objective: float | None = omitted_if_none()
+
+
+@dataclass(frozen=True)
+class BestSimulated:
+    iteration: int
+    design: dict[str, float]
+    simulated: dict[str, float]
+
+
+@dataclass(frozen=True)
+class TrustRegionStep:
+    """The trust region of one refinement iteration: its half-width (unit cube; None: the first
+    optimum), the ratio of simulated to predicted improvement and whether the candidate was accepted."""
+
+    radius: float | None
+    ratio: float | None
+    accepted: bool
+
+
+@dataclass(frozen=True)
+class RefinementIteration:
+    """One verified optimum of the refinement: design, RSM errors (Eq. 7.3, percent), the refinement
+    criterion (percent; None: not computed), its simulated objective and its trust region."""
+
+    design: dict[str, float]
+    rsm_error_pct: dict[str, float | None] | None
+    criterion_pct: float | None
+    simulated_objective: float | None
+    trust_region: TrustRegionStep | None
+
+
+@dataclass(frozen=True)
+class OptimumRefinement:
+    """The refinement options (threshold in percent, budget of simulations, strategy), the iteration
+    reported as the optimum, the trust region's start, the simulations it added, the best simulated
+    iteration, whether it converged, and every iteration."""
+
+    max_error_pct: float
+    budget: int
+    strategy: str
+    optimum_iteration: int
+    trust_region_start: TrustRegionStart | None
+    extra_simulations: int
+    best_simulated: BestSimulated | None
+    converged: bool
+    iterations: list[RefinementIteration]
+
+
+@dataclass(frozen=True, kw_only=True)
+class OptimiseResult(StepSummary):
+    """The verified optimum: objective and sense, constraints (as written), the status of its
+    simulation, design, predicted and simulated outputs, RSM errors (Eq. 7.3, percent, with ``rms``),
+    the baseline and the trade-off against it (Eq. 7.4, percent), the search, its history, the
+    tie-break polish (None: none) and the refinement (only with ``refine``)."""
+
+    kind: ClassVar[str] = "optimise"
+
+    objective: str
+    sense: str
+    constraints: list[str]
+    status: str
+    design: dict[str, float]
+    predicted: dict[str, float]
+    simulated: dict[str, float] | None
+    rsm_error_pct: dict[str, float | None] | None
+    baseline: BaselineRun
+    tradeoff_vs_baseline_pct: dict[str, float | None] | None
+    search: SearchSummary
+    history: SearchHistory
+    polish: Polish | None
+    refinement: OptimumRefinement | None = omitted_if_none()

@@ -1,0 +1,122 @@
+"""The ``pareto`` step's summary entry (:mod:`workflows.steps.pareto`): a front on the surfaces (NBI or
+NSGA-II, thesis section 7.5.3), its verified points and, with ``refine``, the refinement rounds."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from workflows.search.indicators import FrontIndicators
+from workflows.steps.results.base import RecordRef, StepSummary
+from workflows.steps.results.codec import omitted_if_none
+
+
+@dataclass(frozen=True)
+class InfeasibleSubproblem:
+    """An NBI subproblem without a solution: its weights ``beta`` and the solver's message."""
+
+    beta: list[float]
+    message: str
+
+
+@dataclass(frozen=True)
+class Anchors:
+    """The front's anchors (one per objective): designs (variables in space order) and objectives."""
+
+    designs: list[list[float]]
+    objectives: list[list[float]]
+
+
+@dataclass(frozen=True)
+class FrontPoint:
+    """One front point: its position, design, predicted objectives and outputs; when ``verified``, its
+    stored evaluation, simulated outputs and objectives (None: the simulation failed) and RSM errors
+    (Eq. 7.3, percent); ``excluded``: why it is left out of the kept front (None: kept); ``flag``: a
+    kept point's warning (:mod:`workflows.search.front_screen`)."""
+
+    index: int
+    design: dict[str, float]
+    predicted_objectives: dict[str, float]
+    predicted: dict[str, float]
+    verified: bool
+    excluded: str | None
+    flag: str | None
+    record: RecordRef | None = omitted_if_none()
+    simulated: dict[str, float] | None = omitted_if_none()
+    simulated_objectives: dict[str, float] | None = omitted_if_none()
+    rsm_error_pct: dict[str, float | None] | None = omitted_if_none()
+
+
+@dataclass(frozen=True)
+class BetterThanOptimum:
+    """A simulated front point better in ``objective`` than the verified optimum of an earlier
+    ``optimise`` step (that search found a local optimum); ``better_pct``: by how much, percent."""
+
+    optimum_step: str
+    objective: str
+    optimum_value: float
+    point: int
+    front_value: float
+    better_pct: float | None
+
+
+@dataclass(frozen=True)
+class RefinementRound:
+    """One round of the front refinement: front size, points simulated, new simulations, the largest
+    and RMS RSM error over them (percent; None / NaN: a point failed) and where the largest is."""
+
+    round: int
+    points: int
+    verified: int
+    simulations_added: int
+    max_error_pct: float | None
+    rms_error_pct: float
+    worst: str | None
+
+
+@dataclass(frozen=True)
+class FrontRefinementSummary:
+    """The refinement options (threshold in percent, budget, points per round: a number or ``all``,
+    criterion outputs: None for all), every round, the simulations (beyond the first round, in all),
+    whether it converged or stalled, and the round whose front is reported."""
+
+    max_error_pct: float
+    budget: int
+    per_round: int | str
+    outputs: list[str] | None
+    rounds: list[RefinementRound]
+    extra_simulations: int
+    simulations: int
+    converged: bool
+    stalled: bool
+    reported_round: int | None
+
+
+@dataclass(frozen=True, kw_only=True)
+class ParetoResult(StepSummary):
+    """The front: method, objectives and senses, constraints, its points and subproblems (infeasible
+    ones, dominated ones filtered), the spacing coefficient of variation (two objectives), anchors,
+    utopia and nadir, the points, how many are kept, the indicators of the kept simulated front, the
+    optima it beats and, with ``refine``, the refinement."""
+
+    kind: ClassVar[str] = "pareto"
+
+    anchor_starts: list[str] | None
+    method: str
+    objectives: list[str]
+    senses: list[str]
+    constraints: list[str]
+    n_points: int
+    subproblems: int
+    infeasible_subproblems: list[InfeasibleSubproblem]
+    dominated_filtered: int
+    spacing_cv: float | None
+    anchors: Anchors
+    utopia: list[float]
+    nadir: list[float]
+    points: list[FrontPoint]
+    kept_points: int
+    indicators: FrontIndicators | None
+    better_than_optima: list[BetterThanOptimum]
+    artifact_hash: str
+    refinement: FrontRefinementSummary | None = omitted_if_none()

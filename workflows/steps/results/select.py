@@ -1,0 +1,60 @@
+"""The ``select`` step's summary entry (:mod:`workflows.steps.select`), also what ``study select``
+stores under ``selections``: a design chosen on the Pareto model by a trade, simulated and compared
+with the baseline (Tables 7.14 / 7.15)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from workflows.steps.results.base import RecordRef, StepSummary
+from workflows.steps.results.codec import omitted_if_none
+
+
+@dataclass(frozen=True)
+class ModelChoice:
+    """The model's own design when a front point replaced it (it was dominated in simulation)."""
+
+    design: dict[str, float]
+    predicted: dict[str, float]
+    simulated: dict[str, float] | None
+    record: RecordRef
+
+
+@dataclass(frozen=True)
+class AcceptedTrade:
+    """Whether the simulated selection meets the accepted increase: the objective, its limit and its
+    simulated value (in the objective's units)."""
+
+    objective: str
+    limit: float
+    simulated: float
+    met: bool
+
+
+@dataclass(frozen=True, kw_only=True)
+class SelectResult(StepSummary):
+    """The selection: the request (``choice``), the trade parameter and limit, the design, its
+    predicted (model) and simulated outputs, the baseline, the change against it (Eq. 7.4, percent) and
+    the model's error (Eq. 7.3, percent); a dominating front point and a replacement, when there is
+    one; ``pareto_model``: the model's step (written by ``study select`` only)."""
+
+    kind: ClassVar[str] = "select"
+
+    dominated_by_front_point: int | None
+    replaced_by_front_point: int | None
+    replacement_reason: str | None
+    model_choice: ModelChoice | None
+    accepted_trade_met: AcceptedTrade | None
+    choice: str
+    trade_parameter: float
+    limit: float | None
+    objectives: list[str]
+    design: dict[str, float]
+    predicted: dict[str, float]
+    simulated: dict[str, float] | None
+    record: RecordRef
+    baseline: dict[str, float] | None
+    change_vs_baseline_pct: dict[str, float | None] | None
+    pareto_model_error_pct: dict[str, float | None] | None
+    pareto_model: str | None = omitted_if_none()

@@ -1,0 +1,71 @@
+"""The ``surrogate`` step's summary entry (:mod:`workflows.steps.surrogate`)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from workflows.steps.results.base import StepSummary
+from workflows.steps.results.codec import omitted_if_none
+
+
+@dataclass(frozen=True)
+class SurfaceQuality:
+    """Leave-one-out quality of one output's surface (:class:`surrogates.validation.ValidationReport`):
+    relative errors in percent (Eq. 7.3), absolute errors in the output's units, NRMSE in percent of
+    the output's range."""
+
+    n_points: int
+    rms_rel_error_pct: float
+    max_rel_error_pct: float
+    rms_error: float
+    max_abs_error: float
+    nrmse_pct: float
+
+
+@dataclass(frozen=True)
+class SurfaceOutput:
+    """One output's surface: its method, LOO ``validation`` (None: not validated), the trained
+    Kriging nugget and the warning of a hyper-parameter at its bound (each only when there is one)."""
+
+    method: str
+    validation: SurfaceQuality | None
+    nugget: float | None = omitted_if_none()
+    hyperparameter_warning: str | None = omitted_if_none()
+
+
+@dataclass(frozen=True)
+class CorrelatedPair:
+    outputs: list[str]
+    r: float
+
+
+@dataclass(frozen=True)
+class Correlation:
+    """Pearson correlation of the outputs over the training data (Tables 7.8 / 7.9): ``matrix`` rows
+    and columns in the order of ``outputs`` (those that vary), the pairs with |r| >= ``threshold``."""
+
+    outputs: list[str]
+    matrix: list[list[float]]
+    strongly_correlated: list[CorrelatedPair]
+    threshold: float | None = omitted_if_none()
+
+
+@dataclass(frozen=True, kw_only=True)
+class SurrogateResult(StepSummary):
+    """The fitted surfaces: the steps whose evaluations trained them, ``n_train`` designs used and the
+    ``excluded`` ones by reason, each output's surface, the outputs' correlation, the hyper-parameters
+    kept from another surrogate step, and the feasibility surface."""
+
+    kind: ClassVar[str] = "surrogate"
+
+    artifact_hash: str
+    data: list[str]
+    n_train: int
+    excluded: dict[str, int]
+    outputs: dict[str, SurfaceOutput]
+    correlation: Correlation
+    hyperparameters_from: str | None
+    kept_hyperparameters: list[str]
+    feasibility_surface: bool
+    n_feasibility_data: int

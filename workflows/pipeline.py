@@ -28,6 +28,7 @@ from workflows.evaluator import AdapterRecipe, Evaluator, Outcome, Progress, int
 from workflows.steps import step_class
 from workflows.steps.artifacts import ArtifactStore
 from workflows.steps.base import Record, Step
+from workflows.steps.results.codec import to_entry
 from workflows.study import Study
 
 SUMMARY_NAME = "summary.json"
@@ -360,9 +361,8 @@ def run_pipeline(
                 )
             ctx.log(f"step {spec.name} ({spec.kind})")
             t0 = time.perf_counter()
-            entry = dict(cls(spec.name, spec.options).run(ctx))
-            entry.setdefault("kind", spec.kind)
-            entry.setdefault("wall_time_s", round(time.perf_counter() - t0, 3))
+            result = cls(spec.name, spec.options).run(ctx)
+            entry = to_entry(dataclasses.replace(result, wall_time_s=round(time.perf_counter() - t0, 3)))
             summary["steps"][spec.name] = entry
             ctx.summary[spec.name] = entry
             summary["campaign"] = ctx.campaign.counts(identity=ctx.identity)

@@ -10,6 +10,7 @@ when there is no Pareto model yet (run ``study run`` first) or the choice lies o
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 
 from simulators.errors import InputError
@@ -82,6 +83,7 @@ def _request(args: argparse.Namespace, objectives: list[str]):
 def main(args: argparse.Namespace) -> int:
     from workflows.pipeline import Context, RunOptions, read_summary, write_summary
     from workflows.steps.pareto_model import load_pareto_model
+    from workflows.steps.results.codec import to_entry
     from workflows.steps.select import perform_selection
 
     study = load(args)
@@ -110,9 +112,9 @@ def main(args: argparse.Namespace) -> int:
     with Context(study, folder, RunOptions(jobs=1, progress=False, quiet=True)) as ctx:
         ctx.summary.update(steps)
         model = load_pareto_model(ctx, name, "--results")
-        entry = perform_selection(ctx, model, request, step=f"select:{name}", file=None, key="select",
-                                  model_step=name)
-    entry["pareto_model"] = name
+        result = perform_selection(ctx, model, request, step=f"select:{name}", file=None, key="select",
+                                   model_step=name)
+    entry = to_entry(dataclasses.replace(result, pareto_model=name))
     summary.setdefault("selections", {})[entry["choice"]] = entry
     summary["last_selection"] = entry["choice"]
     write_summary(folder, summary)

@@ -52,6 +52,7 @@ def _plan(study, method: str | None, steps: dict) -> list[tuple[str, Sensitivity
 
 def main(args: argparse.Namespace) -> int:
     from workflows.pipeline import Context, RunOptions, read_summary, write_summary
+    from workflows.steps.results.codec import to_entry
     from workflows.steps.sensitivity import SensitivityStep
 
     jobs = positive_int(args.jobs, "--jobs")
@@ -66,7 +67,7 @@ def main(args: argparse.Namespace) -> int:
     with Context(study, folder, RunOptions(jobs=jobs, progress=False)) as ctx:
         ctx.summary.update(steps)
         for name, options, in_pipeline in _plan(study, args.method, steps):
-            entry = {"kind": "sensitivity", **SensitivityStep(name, options).run(ctx)}
+            entry = to_entry(SensitivityStep(name, options).run(ctx))
             entries[name] = entry
             if in_pipeline:
                 steps[name] = entry

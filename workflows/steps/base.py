@@ -8,7 +8,9 @@ running it calls ``run`` in pipeline order with a :class:`StepContext`.
 Rules every step follows:
 - every simulation goes through ``ctx.evaluate`` (cached, resumable, parallel); a step never calls an
   adapter itself;
-- ``run`` returns a JSON-serialisable dict, written to ``summary.json`` under ``steps.<name>``;
+- ``run`` returns the step's result, a dataclass of :mod:`workflows.steps.results` (one per kind); the
+  pipeline writes it to ``summary.json`` under ``steps.<name>``
+  (:func:`workflows.steps.results.codec.to_entry`);
 - a step that computes something worth keeping (fitted surfaces, a search) does it through
   ``ctx.cached(self, compute)``: the pipeline keys the artifact by the step's declared inputs
   (:meth:`Step.declared_inputs`), loads it when a finished one has that key, else computes and saves
@@ -24,6 +26,8 @@ from pathlib import Path
 from typing import Any, ClassVar, Protocol
 
 import numpy as np
+
+from workflows.steps.results.base import StepSummary
 
 
 @dataclass(frozen=True)
@@ -174,5 +178,5 @@ class Step(ABC):
         ``where.key`` (e.g. ``pipeline.doe.samples``) naming what was expected."""
 
     @abstractmethod
-    def run(self, ctx: StepContext) -> dict[str, Any]:
-        """Do the step's work; return its JSON-serialisable ``summary.json`` entry."""
+    def run(self, ctx: StepContext) -> StepSummary:
+        """Do the step's work; return its result (its ``summary.json`` entry, typed)."""

@@ -21,6 +21,7 @@ import numpy as np
 
 from simulators.errors import InputError
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.results.doe import DoeResult
 
 CRITERIA = ("maximin", "ese", "center", "centermaximin", "correlation")
 _KEYS = ("method", "samples", "criterion", "seed", "baseline")
@@ -91,7 +92,7 @@ class DoeStep(Step):
             designs = np.vstack([ctx.space.baseline[None, :], designs])
         return designs
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> DoeResult:
         o: DoeOptions = self.options
         designs = self.plan(ctx)
         np.savetxt(
@@ -105,18 +106,18 @@ class DoeStep(Step):
         cached = sum(bool(r.extra.get("cached")) for r in records)
         by_status = {s: sum(r.status == s for r in records) for s in ("ok", "infeasible", "failed")}
         plan_hash = hashlib.sha256(np.ascontiguousarray(designs).tobytes()).hexdigest()[:16]
-        return {
-            "method": o.method,
-            "criterion": o.criterion,
-            "seed": o.seed,
-            "samples": o.samples,
-            "baseline": o.baseline,
-            "requested": len(records),
-            "evaluated": len(records) - cached,
-            "cached": cached,
-            "ok": by_status["ok"],
-            "infeasible": by_status["infeasible"],
-            "failed": by_status["failed"],
-            "plan_hash": plan_hash,
-            "keys": [r.key for r in records],
-        }
+        return DoeResult(
+            method=o.method,
+            criterion=o.criterion,
+            seed=o.seed,
+            samples=o.samples,
+            baseline=o.baseline,
+            requested=len(records),
+            evaluated=len(records) - cached,
+            cached=cached,
+            ok=by_status["ok"],
+            infeasible=by_status["infeasible"],
+            failed=by_status["failed"],
+            plan_hash=plan_hash,
+            keys=[r.key for r in records],
+        )

@@ -48,6 +48,20 @@ from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
 from workflows.steps.refit import krg_nuggets, refit_with_step
+from workflows.steps.results.base import BaselineRun, RecordRef
+from workflows.steps.results.codec import from_entry
+from workflows.steps.results.optimise import (
+    BestSimulated,
+    OptimiseResult,
+    OptimumRefinement,
+    Polish,
+    PolishedDesign,
+    RefinementIteration,
+    SearchHistory,
+    SearchSummary,
+    TrustRegionStart,
+    TrustRegionStep,
+)
 from workflows.steps.surrogate import load_surfaces
 
 _SEARCH_KEYS = (
@@ -234,6 +248,11 @@ def record_entry(record) -> dict[str, Any]:
     return {"key": record.key, "status": record.status, "error": record.error, "reason": record.reason}
 
 
+def record_ref(record) -> RecordRef:
+    """The summary's reference to a stored evaluation."""
+    return RecordRef(key=record.key, status=record.status, error=record.error, reason=record.reason)
+
+
 def best_simulated(iterations, objective: str, sense: str) -> dict[str, Any] | None:
     """The verified iteration with the best simulated objective (index, design, simulated outputs):
     refinement may pass a better simulated design on its way to an accurate surface."""
@@ -350,7 +369,7 @@ class OptimiseStep(Step):
                                "reached": polish.reached, "stages": [list(st) for st in polish.stages]}
         return entry
 
-    def _polish_entry(self, ctx: StepContext, final: Mapping[str, Any]) -> dict[str, Any] | None:
+    def _polish_entry(self, ctx: StepContext, final: Mapping[str, Any]) -> Polish | None:
         """The tie-break polish of the reported optimum: the tie-break outputs and tolerance, the
         design before it (simulated too: the campaign store caches it) and after it."""
         o: OptimiseOptions = self.options
@@ -358,17 +377,17 @@ class OptimiseStep(Step):
         if o.tie_break is None or p is None:
             return None
         rec = ctx.evaluate(ctx.space.as_vector(p["design_before"])[None], step=self.name)[0]
-        return {
-            "tie_break": list(o.tie_break.outputs),
-            "tolerance": p["tolerance"],
-            "tolerance_reached": p["reached"],
-            "before": {"design": p["design_before"], "predicted": p["predicted_before"],
-                       "simulated": simulated_outputs(rec), "record": record_entry(rec)},
-            "after": {"design": final["design"], "predicted": final["predicted"],
-                      "simulated": final["simulated"]},
-        }
+        return Polish(
+            tie_break=list(o.tie_break.outputs),
+            tolerance=p["tolerance"],
+            tolerance_reached=p["reached"],
+            before=PolishedDesign(design=p["design_before"], predicted=p["predicted_before"],
+                                  simulated=simulated_outputs(rec), record=record_ref(rec)),
+            after=PolishedDesign(design=final["design"], predicted=final["predicted"],
+                                 simulated=final["simulated"]),
+        )
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> OptimiseResult:
         o: OptimiseOptions = self.options
         surfaces, surf_hash = load_surfaces(ctx, o.search.surrogate, f"pipeline.{self.name}.surrogate")
         key = f"pipeline.{self.name}"
@@ -387,50 +406,56 @@ class OptimiseStep(Step):
         final = saved["iterations"][saved.get("optimum_iteration", -1)]
         baseline = baseline_outputs(ctx, self.name)
         names = list(final["predicted"])
-        entry = {
-            "objective": o.objective,
-            "sense": o.sense,
-            "constraints": [c.text() for c in o.search.constraints],
-            "status": final["record"]["status"],
-            "design": final["design"],
-            "predicted": final["predicted"],
-            "simulated": final["simulated"],
-            "rsm_error_pct": final["rsm_error_pct"],
-            "baseline": {"design": ctx.space.baseline_design(), "simulated": baseline},
-            "tradeoff_vs_baseline_pct": tradeoff_pct(final["simulated"], baseline, names)
-            if final["simulated"] and baseline
-            else None,
-            "search": saved["search"],
-            "history": saved["history"],
-            "polish": self._polish_entry(ctx, final),
-        }
-        if entry["polish"] is not None:
-            b, a = entry["polish"]["before"]["simulated"], final["simulated"]
+        polish = self._polish_entry(ctx, final)
+        if polish is not None:
+            b, a = polish.before.simulated, final["simulated"]
             ctx.log(f"{self.name}: tie-break polish on {', '.join(o.tie_break.outputs)}: "
                     + ", ".join(f"{n} {b[n]:.6g} -> {a[n]:.6g}" for n in (o.objective, *o.tie_break.outputs)
                                 if b and a and n in b and n in a))
-        if o.refine is not None:
-            entry["refinement"] = {
-                "max_error_pct": o.refine.max_error_pct,
-                "budget": o.refine.budget,
-                "strategy": o.refine.strategy,
-                "optimum_iteration": saved.get("optimum_iteration", len(saved["iterations"]) - 1),
-                "trust_region_start": saved.get("trust_region_start"),
-                "extra_simulations": saved["extra_simulations"],
-                "best_simulated": best_simulated(saved["iterations"], o.objective, o.sense),
-                "converged": saved["refine_converged"],
-                "iterations": [
-                    {
-                        "design": it["design"],
-                        "rsm_error_pct": it["rsm_error_pct"],
-                        "criterion_pct": _finite(it.get("refinement_error_pct")),
-                        "simulated_objective": (it["simulated"] or {}).get(o.objective),
-                        "trust_region": it.get("trust_region"),
-                    }
-                    for it in saved["iterations"]
-                ],
-            }
-        return entry
+        return OptimiseResult(
+            objective=o.objective,
+            sense=o.sense,
+            constraints=[c.text() for c in o.search.constraints],
+            status=final["record"]["status"],
+            design=final["design"],
+            predicted=final["predicted"],
+            simulated=final["simulated"],
+            rsm_error_pct=final["rsm_error_pct"],
+            baseline=BaselineRun(design=ctx.space.baseline_design(), simulated=baseline),
+            tradeoff_vs_baseline_pct=tradeoff_pct(final["simulated"], baseline, names)
+            if final["simulated"] and baseline
+            else None,
+            search=SearchSummary(**saved["search"]),
+            history=from_entry(SearchHistory, saved["history"], path=f"steps.{self.name}.history"),
+            polish=polish,
+            refinement=self._refinement_entry(saved) if o.refine is not None else None,
+        )
+
+    def _refinement_entry(self, saved: Mapping[str, Any]) -> OptimumRefinement:
+        """The refinement of the reported optimum, from the saved search (:meth:`_compute`)."""
+        o: OptimiseOptions = self.options
+        best = best_simulated(saved["iterations"], o.objective, o.sense)
+        start = saved.get("trust_region_start")
+        return OptimumRefinement(
+            max_error_pct=o.refine.max_error_pct,
+            budget=o.refine.budget,
+            strategy=o.refine.strategy,
+            optimum_iteration=saved.get("optimum_iteration", len(saved["iterations"]) - 1),
+            trust_region_start=TrustRegionStart(**start) if start is not None else None,
+            extra_simulations=saved["extra_simulations"],
+            best_simulated=BestSimulated(**best) if best is not None else None,
+            converged=saved["refine_converged"],
+            iterations=[
+                RefinementIteration(
+                    design=it["design"],
+                    rsm_error_pct=it["rsm_error_pct"],
+                    criterion_pct=_finite(it.get("refinement_error_pct")),
+                    simulated_objective=(it["simulated"] or {}).get(o.objective),
+                    trust_region=TrustRegionStep(**it["trust_region"]) if it.get("trust_region") else None,
+                )
+                for it in saved["iterations"]
+            ],
+        )
 
     def _infill(self, ctx: StepContext, rng, x: np.ndarray, n: int, radius: float) -> int:
         """Simulate ``n`` random designs within ``radius`` (unit cube, per variable) of ``x``."""

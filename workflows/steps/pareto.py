@@ -49,7 +49,7 @@ import numpy as np
 
 from simulators.errors import InputError
 from workflows.search.front_screen import screen_front
-from workflows.search.indicators import front_indicators, hypervolume
+from workflows.search.indicators import FrontIndicators, front_indicators, hypervolume
 from workflows.search.nbi import NBI, spacing_cv
 from workflows.search.nsga2 import NSGA2Settings, nsga2_front
 from workflows.search.surface_problem import surface_problem
@@ -68,6 +68,16 @@ from workflows.steps.optimise import (
     unknown_keys,
 )
 from workflows.steps.refit import krg_nuggets, refit_with_step
+from workflows.steps.results.base import RecordRef
+from workflows.steps.results.pareto import (
+    Anchors,
+    BetterThanOptimum,
+    FrontPoint,
+    FrontRefinementSummary,
+    InfeasibleSubproblem,
+    ParetoResult,
+    RefinementRound,
+)
 from workflows.steps.surrogate import load_surfaces
 
 _KEYS = (*_SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine", "method", "nsga2")
@@ -147,7 +157,7 @@ class ParetoStep(Step):
         nsga2 = parse_nsga2(raw.get("nsga2", {}), where)
         return ParetoOptions(search, names, senses, points, verify, from_optima, refine, method, nsga2)
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> ParetoResult:
         o: ParetoOptions = self.options
         surfaces, surf_hash = load_surfaces(ctx, o.search.surrogate, f"pipeline.{self.name}.surrogate")
         key = f"pipeline.{self.name}"
@@ -197,50 +207,53 @@ class ParetoStep(Step):
                 point["rsm_error_pct"] = rsm_errors_pct(pred, sim) if sim else None
             points.append(point)
         screen = self._screen(ctx, points, by_index, saved, surfaces)
-        entry = {
-            "anchor_starts": list(starts) if starts is not None else None,
-            "method": o.method,
-            "objectives": list(o.objectives),
-            "senses": list(o.senses),
-            "constraints": [c.text() for c in o.search.constraints],
-            "n_points": len(points),
-            "subproblems": saved["subproblems"],
-            "infeasible_subproblems": saved["infeasible"],
-            "dominated_filtered": saved["dominated"],
-            "spacing_cv": saved["spacing_cv"],
-            "anchors": saved["anchors"],
-            "utopia": saved["utopia"],
-            "nadir": saved["nadir"],
-            "points": points,
-            "kept_points": sum(p["excluded"] is None for p in points),
-            "indicators": screen,
-            "better_than_optima": better_than_optima(ctx, o, points),
-            "artifact_hash": digest,
-        }
-        for note in entry["better_than_optima"]:
+        better = [BetterThanOptimum(**note) for note in better_than_optima(ctx, o, points)]
+        for note in better:
             ctx.log(
-                f"{self.name}: front point {note['point']} simulated {note['objective']} "
-                f"{note['front_value']:.6g}, better than the optimum of {note['optimum_step']} "
-                f"({note['optimum_value']:.6g}): that search found a local optimum"
+                f"{self.name}: front point {note.point} simulated {note.objective} "
+                f"{note.front_value:.6g}, better than the optimum of {note.optimum_step} "
+                f"({note.optimum_value:.6g}): that search found a local optimum"
             )
-        if o.refine is not None:
-            r = o.refine
-            entry["refinement"] = {
-                "max_error_pct": r.max_error_pct,
-                "budget": r.budget,
-                "per_round": "all" if r.per_round is None else r.per_round,
-                "outputs": list(r.outputs) if r.outputs is not None else None,
-                "rounds": saved["rounds"],
-                "extra_simulations": saved["extra_simulations"],
-                "simulations": saved["simulations"],
-                "converged": saved["converged"],
-                "stalled": saved.get("stalled", False),
-                "reported_round": saved.get("reported_round"),
-            }
-        return entry
+        return ParetoResult(
+            anchor_starts=list(starts) if starts is not None else None,
+            method=o.method,
+            objectives=list(o.objectives),
+            senses=list(o.senses),
+            constraints=[c.text() for c in o.search.constraints],
+            n_points=len(points),
+            subproblems=saved["subproblems"],
+            infeasible_subproblems=[InfeasibleSubproblem(**p) for p in saved["infeasible"]],
+            dominated_filtered=saved["dominated"],
+            spacing_cv=saved["spacing_cv"],
+            anchors=Anchors(**saved["anchors"]),
+            utopia=saved["utopia"],
+            nadir=saved["nadir"],
+            points=[front_point(p) for p in points],
+            kept_points=sum(p["excluded"] is None for p in points),
+            indicators=screen,
+            better_than_optima=better,
+            artifact_hash=digest,
+            refinement=self._refinement_entry(saved) if o.refine is not None else None,
+        )
+
+    def _refinement_entry(self, saved: Mapping[str, Any]) -> FrontRefinementSummary:
+        """The refinement of the reported front, from the saved one (:meth:`_refine`)."""
+        r: FrontRefinement = self.options.refine
+        return FrontRefinementSummary(
+            max_error_pct=r.max_error_pct,
+            budget=r.budget,
+            per_round="all" if r.per_round is None else r.per_round,
+            outputs=list(r.outputs) if r.outputs is not None else None,
+            rounds=[RefinementRound(**row) for row in saved["rounds"]],
+            extra_simulations=saved["extra_simulations"],
+            simulations=saved["simulations"],
+            converged=saved["converged"],
+            stalled=saved.get("stalled", False),
+            reported_round=saved.get("reported_round"),
+        )
 
     # -------------------------------------------------------------------------------------------------
-    def _screen(self, ctx: StepContext, points, by_index, saved, surfaces) -> dict[str, Any] | None:
+    def _screen(self, ctx: StepContext, points, by_index, saved, surfaces) -> FrontIndicators:
         """Mark every point ``excluded`` (a reason, or None: kept) by :func:`screen_front` against every
         simulated design of this step, and the front's indicators (hypervolume, GD, IGD of the kept
         simulated points against the predicted front; :mod:`workflows.search.indicators`)."""
@@ -269,7 +282,7 @@ class ParetoStep(Step):
                              if why is None and sim])
         utopia, nadir = np.asarray(saved["utopia"]) * sign, np.asarray(saved["nadir"]) * sign
         predicted = np.asarray(saved["F"]) * sign
-        return front_indicators(kept_sim, predicted, utopia, nadir).as_dict()
+        return front_indicators(kept_sim, predicted, utopia, nadir)
 
     def _best_round(self, history) -> int:
         """The round whose simulated front points have the largest hypervolume (the later on ties):
@@ -386,6 +399,12 @@ class ParetoStep(Step):
             "stalled": stalled,
             "surfaces": surfaces,
         }
+
+
+def front_point(point: Mapping[str, Any]) -> FrontPoint:
+    """A front point of the summary from the step's working dict of it."""
+    record = point.get("record")
+    return FrontPoint(**{**point, "record": RecordRef(**record) if record is not None else None})
 
 
 def _round_hypervolumes(objectives, senses, history) -> list[float]:

@@ -31,6 +31,7 @@ from workflows.steps.artifacts import earlier_artifact
 from workflows.steps.base import OptionContext, Step, StepContext
 from workflows.steps.optimise import unknown_keys
 from workflows.steps.pareto import load_front
+from workflows.steps.results.pareto_model import Consistency, Extremes, ParetoModelResult
 from workflows.steps.surrogate import load_surfaces
 
 
@@ -65,7 +66,7 @@ class ParetoModelStep(Step):
             )
         return ParetoModelOptions(pareto, kernel)
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> ParetoModelResult:
         o: ParetoModelOptions = self.options
         front, front_hash = load_front(ctx, o.pareto, f"pipeline.{self.name}.pareto")
         objectives = tuple(front["objectives"])
@@ -117,26 +118,25 @@ class ParetoModelStep(Step):
         consistency = {}
         for j, n in enumerate(names):
             e = relative_error_pct(Ym[:, j], on_surfaces[n])
-            consistency[n] = {
-                "rms_pct": rms(e),
-                "max_pct": float(np.nanmax(np.abs(e))) if np.isfinite(e).any() else None,
-            }
+            consistency[n] = Consistency(
+                rms_pct=rms(e), max_pct=float(np.nanmax(np.abs(e))) if np.isfinite(e).any() else None
+            )
         ends = model.extremes
-        return {
-            "pareto": o.pareto,
-            "fitted_on": fitted_on,
-            "front_points_used": kept,
-            "objectives": list(objectives),
-            "outputs": list(names),
-            "n_points": int(len(model.s_)),
-            "trade_parameter": [float(s) for s in model.s_],
-            "extremes": {
-                "s0": dict(zip(objectives, ends[0].tolist(), strict=True)),
-                "s1": dict(zip(objectives, ends[1].tolist(), strict=True)),
-            },
-            "consistency_with_surfaces_pct": consistency,
-            "artifact_hash": digest,
-        }
+        return ParetoModelResult(
+            pareto=o.pareto,
+            fitted_on=fitted_on,
+            front_points_used=kept,
+            objectives=list(objectives),
+            outputs=list(names),
+            n_points=int(len(model.s_)),
+            trade_parameter=[float(s) for s in model.s_],
+            extremes=Extremes(
+                s0=dict(zip(objectives, ends[0].tolist(), strict=True)),
+                s1=dict(zip(objectives, ends[1].tolist(), strict=True)),
+            ),
+            consistency_with_surfaces_pct=consistency,
+            artifact_hash=digest,
+        )
 
 
 def kept_front(points, front, objectives, names):

@@ -21,6 +21,8 @@ from simulators.errors import InputError
 from workflows.report.export import FORMATS, parse_formats
 from workflows.report.sections import ContourSpec, ReportOptions
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.results.codec import to_entry
+from workflows.steps.results.report import ReportResult, ReportWriting
 
 _KEYS = ("formats", "out", "contour", "max_listed")
 
@@ -85,7 +87,7 @@ class ReportStep(Step):
         return ReportStepOptions(formats, out, ReportOptions(parse_contour(raw.get("contour"), where),
                                                              max_listed))
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> ReportResult:
         from workflows.report.build import make_report, read_summary, records_with_steps, requesting_steps
         from workflows.report.surfaces import load_predictors
 
@@ -93,18 +95,18 @@ class ReportStep(Step):
         results = Path(ctx.results_dir)
         out = Path(opts.out) if Path(opts.out).is_absolute() else results / opts.out
         summary = dict(read_summary(results))
-        summary["steps"] = {**dict(ctx.summary), self.name: {"kind": "report", "writing": True}}
+        summary["steps"] = {**dict(ctx.summary), self.name: to_entry(ReportWriting())}
         study_file = ctx.study.file
         data, files, elapsed = make_report(
             study_file, results, out, formats=opts.formats, options=opts.report, summary=summary,
             records=records_with_steps(ctx.records, requesting_steps(ctx.summary, summary)),
             predictors=load_predictors(ctx, summary), log=ctx.log)
-        return {
-            "folder": str(out),
-            "html": str(files.html) if files.html else None,
-            "markdown": str(files.markdown) if files.markdown else None,
-            "figures": len(files.figures),
-            "tables": len(files.tables),
-            "evaluations": data.counts.total,
-            "report_time_s": round(elapsed, 3),
-        }
+        return ReportResult(
+            folder=str(out),
+            html=str(files.html) if files.html else None,
+            markdown=str(files.markdown) if files.markdown else None,
+            figures=len(files.figures),
+            tables=len(files.tables),
+            evaluations=data.counts.total,
+            report_time_s=round(elapsed, 3),
+        )

@@ -31,8 +31,9 @@ from workflows.search.selection import SelectionError, select_accepted_increase,
 from workflows.search.selection_guard import guard_selection
 from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.optimise import baseline_outputs, record_entry, simulated_outputs
+from workflows.steps.optimise import baseline_outputs, record_ref, simulated_outputs
 from workflows.steps.pareto_model import load_pareto_model
+from workflows.steps.results.select import AcceptedTrade, ModelChoice, SelectResult
 
 _VALUE = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(%|[A-Za-z_/]*)\s*$")
 _SHORTHAND = re.compile(r"^accept_(.+?)_increase(?:_([A-Za-z]+))?$")
@@ -152,7 +153,7 @@ class SelectStep(Step):
             )
         return SelectOptions(model, requests[0])
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> SelectResult:
         o: SelectOptions = self.options
         model = load_pareto_model(ctx, o.pareto_model, f"pipeline.{self.name}.pareto_model")
         return perform_selection(
@@ -170,7 +171,7 @@ def front_points_of(ctx: StepContext, model_step: str | None) -> list[dict[str, 
 def perform_selection(
     ctx: StepContext, model, request: SelectRequest, *, step: str, file: str | None, key: str,
     model_step: str | None = None,
-) -> dict[str, Any]:
+) -> SelectResult:
     """Choose on ``model``, simulate the design through the campaign, compare (Tables 7.14 / 7.15).
     When a kept simulated point of the model's front dominates the simulated design, the selection
     is that front point instead (:mod:`workflows.search.selection_guard`), and the entry says so."""
@@ -202,32 +203,33 @@ def perform_selection(
     design = ctx.space.as_dict(sel.design)
     if guard.replacement is not None:
         point = next(p for p in front_points if p["index"] == guard.replacement)
-        model_choice = {"design": design, "predicted": predicted, "simulated": simulated,
-                        "record": record_entry(record)}
+        model_choice = ModelChoice(design=design, predicted=predicted, simulated=simulated,
+                                   record=record_ref(record))
         design, simulated = point["design"], point["simulated"]
         predicted = dict(point["predicted"])
         record = ctx.evaluate(ctx.space.as_vector(design)[None], step=step)[0]
     met = None
     if request.objective is not None and simulated and sel.limit is not None:
-        met = {"objective": request.objective, "limit": sel.limit, "simulated": simulated[request.objective],
-               "met": bool(simulated[request.objective] <= sel.limit + 1e-9 * max(1.0, abs(sel.limit)))}
-    return {
-        "dominated_by_front_point": guard.dominated_by,
-        "replaced_by_front_point": guard.replacement,
-        "replacement_reason": guard.reason,
-        "model_choice": model_choice,
-        "accepted_trade_met": met,
-        "choice": request.text(),
-        "trade_parameter": sel.s,
-        "limit": sel.limit,
-        "objectives": list(model.objectives),
-        "design": design,
-        "predicted": predicted,
-        "simulated": simulated,
-        "record": record_entry(record),
-        "baseline": baseline,
-        "change_vs_baseline_pct": tradeoff_pct(simulated, baseline, list(predicted))
+        met = AcceptedTrade(
+            objective=request.objective, limit=sel.limit, simulated=simulated[request.objective],
+            met=bool(simulated[request.objective] <= sel.limit + 1e-9 * max(1.0, abs(sel.limit))))
+    return SelectResult(
+        dominated_by_front_point=guard.dominated_by,
+        replaced_by_front_point=guard.replacement,
+        replacement_reason=guard.reason,
+        model_choice=model_choice,
+        accepted_trade_met=met,
+        choice=request.text(),
+        trade_parameter=sel.s,
+        limit=sel.limit,
+        objectives=list(model.objectives),
+        design=design,
+        predicted=predicted,
+        simulated=simulated,
+        record=record_ref(record),
+        baseline=baseline,
+        change_vs_baseline_pct=tradeoff_pct(simulated, baseline, list(predicted))
         if simulated and baseline
         else None,
-        "pareto_model_error_pct": rsm_errors_pct(predicted, simulated) if simulated else None,
-    }
+        pareto_model_error_pct=rsm_errors_pct(predicted, simulated) if simulated else None,
+    )

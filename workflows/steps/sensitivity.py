@@ -28,6 +28,8 @@ from workflows.sensitivity.sobol import SobolResult, sobol_indices
 from workflows.sensitivity.table import write_indices_csv
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.results.codec import from_entry
+from workflows.steps.results.sensitivity import SensitivityResult
 
 
 def run_sobol(ctx: StepContext, step: Step, o: SensitivityOptions) -> tuple[SobolResult, str]:
@@ -99,7 +101,7 @@ class SensitivityStep(Step):
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> SensitivityOptions:
         return parse_sensitivity_options(raw, where)
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> SensitivityResult:
         o: SensitivityOptions = self.options
         extra: dict[str, Any] = {}
         if o.method == "sobol":
@@ -108,5 +110,6 @@ class SensitivityStep(Step):
         else:
             result, digest, extra["evaluations"] = run_morris(ctx, self, o)
         csv = write_indices_csv(result, ctx.artifact_dir(self.name) / "indices.csv")
-        return {"artifact_hash": digest, **result.as_dict(), **extra, "outputs": list(result.outputs),
-                "csv": str(csv)}
+        return from_entry(SensitivityResult, {"artifact_hash": digest, **result.as_dict(), **extra,
+                                              "outputs": list(result.outputs), "csv": str(csv)},
+                          path=f"steps.{self.name}")

@@ -40,6 +40,8 @@ from surrogates.rbf import KERNELS
 from surrogates.surface_set import METHODS, SurfaceSet
 from workflows.steps.artifacts import earlier_artifact
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.results.codec import from_entry
+from workflows.steps.results.surrogate import Correlation, SurfaceOutput, SurfaceQuality, SurrogateResult
 
 _KEYS = (
     "feasibility",
@@ -288,7 +290,7 @@ class SurrogateStep(Step):
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> SurrogateOptions:
         return parse_surrogate_options(raw, where)
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> SurrogateResult:
         o: SurrogateOptions = self.options
         X, Y, excluded = training_data(ctx, o.data, o.outputs)
         n_min = len(ctx.space.names) + 2
@@ -331,26 +333,27 @@ class SurrogateStep(Step):
                 method = surfaces.methods[name]
                 ctx.log(f"{self.name}: warning: {name} ({method}): {note}; compare method rbf")
         learned = {name: surfaces.surfaces_[name].hyperparameters() for name in o.outputs}
-        return {
-            "artifact_hash": digest,
-            "data": list(o.data),
-            "n_train": int(len(X)),
-            "excluded": excluded,
-            "outputs": {
-                name: {
-                    "method": surfaces.methods[name],
-                    "validation": saved["quality"].get(name),
-                    **({"nugget": learned[name]["nugget"][0]} if "nugget" in learned[name] else {}),
-                    **({"hyperparameter_warning": notes[name]} if notes[name] else {}),
-                }
+        quality = saved["quality"]
+        return SurrogateResult(
+            artifact_hash=digest,
+            data=list(o.data),
+            n_train=int(len(X)),
+            excluded=excluded,
+            outputs={
+                name: SurfaceOutput(
+                    method=surfaces.methods[name],
+                    validation=SurfaceQuality(**quality[name]) if quality.get(name) else None,
+                    nugget=learned[name]["nugget"][0] if "nugget" in learned[name] else None,
+                    hyperparameter_warning=notes[name] or None,
+                )
                 for name in o.outputs
             },
-            "correlation": saved["correlation"],
-            "hyperparameters_from": o.hyperparameters_from,
-            "kept_hyperparameters": sorted(kept),
-            "feasibility_surface": "feasible" in surfaces.surfaces_,
-            "n_feasibility_data": int(len(XF)) if with_feasibility else 0,
-        }
+            correlation=from_entry(Correlation, saved["correlation"], path=f"steps.{self.name}.correlation"),
+            hyperparameters_from=o.hyperparameters_from,
+            kept_hyperparameters=sorted(kept),
+            feasibility_surface="feasible" in surfaces.surfaces_,
+            n_feasibility_data=int(len(XF)) if with_feasibility else 0,
+        )
 
 
 def load_surfaces(ctx: StepContext, step_name: str, where_key: str) -> tuple[SurfaceSet, str]:

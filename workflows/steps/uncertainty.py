@@ -27,6 +27,8 @@ from simulators.errors import InputError
 from workflows.sensitivity.paired import UncertaintyResult
 from workflows.sensitivity.uncertain import latin_hypercube
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.results.codec import from_entry
+from workflows.steps.results.uncertainty import UncertaintySummary
 
 _KEYS = ("designs", "reference", "samples", "seed", "outputs", "percentiles")
 _DESIGN_KINDS = ("optimise", "select")
@@ -145,7 +147,7 @@ class UncertaintyStep(Step):
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> UncertaintyOptions:
         return parse_uncertainty_options(raw, where)
 
-    def run(self, ctx: StepContext) -> dict[str, Any]:
+    def run(self, ctx: StepContext) -> UncertaintySummary:
         o: UncertaintyOptions = self.options
         params = tuple(getattr(ctx.study, "uncertain", ()) or ())
         if not params:
@@ -176,8 +178,9 @@ class UncertaintyStep(Step):
         self._write_csv(ctx, result)
         counts = {"requested": len(records), "cached": sum(bool(r.extra.get("cached")) for r in records),
                   **{s: sum(r.status == s for r in records) for s in ("ok", "infeasible", "failed")}}
-        return {"artifact_hash": digest, "parameters": [p.as_dict() for p in params],
-                "design_values": designs, "evaluations": counts, **result.as_dict()}
+        entry = {"artifact_hash": digest, "parameters": [p.as_dict() for p in params],
+                 "design_values": designs, "evaluations": counts, **result.as_dict()}
+        return from_entry(UncertaintySummary, entry, path=f"steps.{self.name}")
 
     def _write_csv(self, ctx: StepContext, result: UncertaintyResult) -> None:
         import pandas as pd

@@ -21,7 +21,7 @@ from workflows.steps.results.report import ReportResult, ReportWriting
 from workflows.steps.results.select import SelectResult
 from workflows.steps.results.sensitivity import SensitivityResult
 from workflows.steps.results.surrogate import SurrogateResult
-from workflows.steps.results.uncertainty import UncertaintyResult
+from workflows.steps.results.uncertainty import UncertaintySummary
 
 __all__ = ["RESULTS", "ResultError", "StepSummary", "from_entry", "read_entry", "to_entry"]
 
@@ -29,7 +29,7 @@ __all__ = ["RESULTS", "ResultError", "StepSummary", "from_entry", "read_entry", 
 RESULTS: dict[str, type[StepSummary]] = {
     cls.kind: cls
     for cls in (DoeResult, SurrogateResult, OptimiseResult, ParetoResult, ParetoModelResult, SelectResult,
-                SensitivityResult, UncertaintyResult, ReportResult)
+                SensitivityResult, UncertaintySummary, ReportResult)
 }
 
 

@@ -34,7 +34,7 @@ class DesignSpread:
 
 
 @dataclass(frozen=True, kw_only=True)
-class UncertaintyResult(StepSummary):
+class UncertaintySummary(StepSummary):
     """The uncertain parameters (name, data-file parameter, distribution and its values), the designs'
     variables, the evaluations, the reference design, the percentiles reported, the sample size and
     each design's spread."""

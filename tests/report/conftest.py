@@ -14,6 +14,26 @@ import pytest
 import yaml
 
 from workflows.steps.base import Record
+from workflows.steps.results import to_entry
+from workflows.steps.results.base import BaselineRun, RecordRef
+from workflows.steps.results.doe import DoeResult
+from workflows.steps.results.optimise import (
+    OptimiseResult,
+    SaeGeneration,
+    SearchHistory,
+    SearchSummary,
+    SqpIteration,
+)
+from workflows.steps.results.pareto import Anchors, FrontPoint, ParetoResult
+from workflows.steps.results.pareto_model import Consistency, Extremes, ParetoModelResult
+from workflows.steps.results.select import SelectResult
+from workflows.steps.results.surrogate import (
+    CorrelatedPair,
+    Correlation,
+    SurfaceOutput,
+    SurfaceQuality,
+    SurrogateResult,
+)
 
 VARS = {
     "cruise_speed_kt": ([80.0, 140.0], 100.0, "kt"),
@@ -109,8 +129,12 @@ class Campaign:
                                             reason="climb needs more power than available"))
             else:
                 self.records.append(_record(key, x, "ok", "doe"))
-        doe = {"kind": "doe", "requested": n_doe, "evaluated": n_doe, "cached": 1,
-               "failed": sum(r.status == "failed" for r in self.records), "wall_time_s": 12.5}
+        status = [r.status for r in self.records]
+        doe = to_entry(DoeResult(
+            method="lhs", criterion="maximin", seed=1, samples=n_doe, baseline=True, requested=n_doe,
+            evaluated=n_doe, cached=1, ok=status.count("ok"), infeasible=status.count("infeasible"),
+            failed=status.count("failed"), plan_hash="0" * 16, keys=[r.key for r in self.records],
+            wall_time_s=12.5))
         self.summary: dict = {"started_at": "2026-12-12T08:00:00+00:00",
                               "finished_at": "2026-12-12T09:02:03+00:00", "steps": {"doe": doe}}
         if with_search:
@@ -127,53 +151,70 @@ class Campaign:
         return outputs_of(x)
 
     def _search_entries(self, base):
-        """Entries in the format of the search steps (workflows/steps/{surrogate,optimise,pareto,
-        pareto_model,select}.py)."""
+        """Entries written as the search steps write them: their results (workflows/steps/results/)
+        through the summary's codec."""
         s = self.summary["steps"]
-        s["rsm"] = {"kind": "surrogate", "artifact_hash": "0" * 20, "n_train": 55,
-                    "excluded": {"failed": 3, "infeasible": 3},
-                    "outputs": {o: {"method": "rbf", "validation": {
-                        "n_points": 55, "rms_rel_error_pct": 0.5 + i, "max_rel_error_pct": 2.0 + i,
-                        "rms_error": 0.1, "max_abs_error": 1.0 + i, "nrmse_pct": 0.2}}
-                        for i, o in enumerate(OUTPUTS)},
-                    "correlation": {"outputs": ["fuel_kg", "nox_kg"], "matrix": [[1.0, 0.921], [0.921, 1.0]],
-                                    "strongly_correlated": [{"outputs": ["fuel_kg", "nox_kg"], "r": 0.921}],
-                                    "threshold": 0.9}}
+        quality = {o: SurfaceOutput("rbf", SurfaceQuality(55, 0.5 + i, 2.0 + i, 0.1, 1.0 + i, 0.2))
+                   for i, o in enumerate(OUTPUTS)}
+        s["rsm"] = to_entry(SurrogateResult(
+            artifact_hash="0" * 20, data=["doe"], n_train=55, excluded={"failed": 3, "infeasible": 3},
+            outputs=quality,
+            correlation=Correlation(["fuel_kg", "nox_kg"], [[1.0, 0.921], [0.921, 1.0]],
+                                    [CorrelatedPair(["fuel_kg", "nox_kg"], 0.921)], 0.9),
+            hyperparameters_from=None, kept_hyperparameters=[], feasibility_surface=False,
+            n_feasibility_data=0))
         fuel_x = {"cruise_speed_kt": 110.0, "cruise_alt_ft": 2000.0, "loiter_speed_kt": 70.0}
         epnl_x = {"cruise_speed_kt": 80.0, "cruise_alt_ft": 2000.0, "loiter_speed_kt": 55.0}
+        history = SearchHistory(
+            sae=[SaeGeneration(0, g, 300 + 30 * math.exp(-g / 3), 0.1 / (g + 1)) for g in range(15)],
+            sqp=[SqpIteration(i, 280 - 0.1 * i, 0.0) for i in range(9)])
+        search = SearchSummary(280.0, True, 15, 600, True, 9, True, "Optimization terminated successfully")
         for name, x, obj in (("fuel_opt", fuel_x, "fuel_kg"), ("epnl_opt", epnl_x, "epnl_db")):
             key = f"{name:0<64}"
             sim = self._verified(key, x, name)
             pred = {k: v * 1.01 for k, v in sim.items() if k != "feasible"}
-            s[name] = {"kind": "optimise", "objective": obj, "sense": "minimise", "status": "ok",
-                       "design": x, "predicted": pred, "simulated": sim,
-                       "record": {"key": key, "status": "ok", "error": None, "reason": None},
-                       "history": {
-                           "sae": [{"run": 0, "generation": g, "best": 300 + 30 * math.exp(-g / 3),
-                                    "step_length": 0.1 / (g + 1)} for g in range(15)],
-                           "sqp": [{"iteration": i, "objective": 280 - 0.1 * i, "max_violation": 0.0}
-                                   for i in range(9)]}}
+            s[name] = to_entry(OptimiseResult(
+                objective=obj, sense="minimise", constraints=[], status="ok", design=x, predicted=pred,
+                simulated=sim, rsm_error_pct=None, baseline=BaselineRun(base, outputs_of(base)),
+                tradeoff_vs_baseline_pct=None, search=search, history=history, polish=None))
         points = []
         for i, t in enumerate(np.linspace(0, 1, 11)):
             x = {k: fuel_x[k] + t * (epnl_x[k] - fuel_x[k]) for k in fuel_x}
             out = outputs_of(x)
-            p = {"index": i, "design": x, "predicted_objectives": {"fuel_kg": out["fuel_kg"],
-                                                                    "epnl_db": out["epnl_db"]},
-                 "predicted": {k: v for k, v in out.items() if k != "feasible"}, "verified": i % 5 == 0}
-            if i % 5 == 0:
-                p["simulated"] = {"fuel_kg": out["fuel_kg"] * 1.002, "epnl_db": out["epnl_db"]}
-            points.append(p)
-        s["front"] = {"kind": "pareto", "objectives": ["fuel_kg", "epnl_db"], "points": points,
-                      "n_points": 11, "subproblems": 11, "dominated_filtered": 0,
-                      "infeasible_subproblems": [],
-                      "spacing_cv": 0.05}
-        s["front_model"] = {"kind": "pareto_model", "pareto": "front"}
-        pick_x = points[4]["design"]
+            verified = i % 5 == 0
+            points.append(FrontPoint(
+                index=i, design=x,
+                predicted_objectives={"fuel_kg": out["fuel_kg"], "epnl_db": out["epnl_db"]},
+                predicted={k: v for k, v in out.items() if k != "feasible"}, verified=verified,
+                excluded=None, flag=None,
+                simulated={"fuel_kg": out["fuel_kg"] * 1.002, "epnl_db": out["epnl_db"]} if verified
+                else None))
+        ends = [[p.predicted_objectives["fuel_kg"], p.predicted_objectives["epnl_db"]] for p in points]
+        s["front"] = to_entry(ParetoResult(
+            anchor_starts=None, method="nbi", objectives=["fuel_kg", "epnl_db"], senses=["minimise"] * 2,
+            constraints=[], n_points=11, subproblems=11, infeasible_subproblems=[], dominated_filtered=0,
+            spacing_cv=0.05,
+            anchors=Anchors([list(fuel_x.values()), list(epnl_x.values())], [ends[0], ends[-1]]),
+            utopia=[ends[0][0], ends[-1][1]], nadir=[ends[-1][0], ends[0][1]], points=points,
+            kept_points=11,
+            indicators=None, better_than_optima=[], artifact_hash="1" * 20))
+        s["front_model"] = to_entry(ParetoModelResult(
+            pareto="front", fitted_on="simulations", front_points_used=list(range(11)),
+            objectives=["fuel_kg", "epnl_db"], outputs=["fuel_kg", "epnl_db"], n_points=11,
+            trade_parameter=list(np.linspace(0, 1, 11)),
+            extremes=Extremes(dict(zip(["fuel_kg", "epnl_db"], ends[0], strict=True)),
+                              dict(zip(["fuel_kg", "epnl_db"], ends[-1], strict=True))),
+            consistency_with_surfaces_pct={"fuel_kg": Consistency(0.1, 0.2)}, artifact_hash="2" * 20))
+        pick_x = points[4].design
         key = "pick" + "0" * 60
         sim = self._verified(key, pick_x, "pick")
-        s["pick"] = {"kind": "select", "choice": "accept fuel_kg increase 3 %", "design": pick_x,
-                     "simulated": sim, "record": {"key": key, "status": "ok"},
-                     "pareto_model_error_pct": {"fuel_kg": 0.59, "nox_kg": -0.63, "epnl_db": 1.13}}
+        s["pick"] = to_entry(SelectResult(
+            dominated_by_front_point=None, replaced_by_front_point=None, replacement_reason=None,
+            model_choice=None, accepted_trade_met=None, choice="accept fuel_kg increase 3 %",
+            trade_parameter=0.4, limit=None, objectives=["fuel_kg", "epnl_db"], design=pick_x,
+            predicted={k: v * 1.01 for k, v in sim.items()}, simulated=sim, record=RecordRef(key, "ok"),
+            baseline=None, change_vs_baseline_pct=None,
+            pareto_model_error_pct={"fuel_kg": 0.59, "nox_kg": -0.63, "epnl_db": 1.13}))
 
 
 @pytest.fixture

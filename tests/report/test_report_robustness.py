@@ -1,10 +1,11 @@
 """The report survives campaigns that hold little or odd data: every evaluation failed, summary
-entries of unexpected shape, search entries missing parts."""
+entries of unexpected shape or missing parts (one line each, "rerun the step")."""
 
 from dataclasses import replace
 
 from workflows.report.assemble import build_document
 from workflows.report.collect import collect_from_records, load_study_info
+from workflows.report.document import Text
 from workflows.report.html import render_html
 
 
@@ -27,7 +28,11 @@ def test_every_evaluation_failed(make_campaign):
     assert "<img" not in html
 
 
-def test_odd_summary_entries_are_ignored_or_shown_as_missing(make_campaign, fast_figures):
+def _text(section) -> str:
+    return "\n".join(b.text for b in section.blocks if isinstance(b, Text))
+
+
+def test_odd_summary_entries_are_each_one_line_saying_to_rerun_the_step(make_campaign, fast_figures):
     c = make_campaign(with_search=True, n_doe=8)
     summary = {"steps": {**c.summary["steps"],
                          "rsm": {"kind": "surrogate", "outputs": ["not", "a", "mapping"], "correlation": 3},
@@ -38,5 +43,21 @@ def test_odd_summary_entries_are_ignored_or_shown_as_missing(make_campaign, fast
     data, doc, html = _build(c, summary, c.records)
     ids = [s.id for s in doc.sections]
     assert "surfaces" in ids and "optima" in ids and "pareto" in ids
-    assert "no per-output quality" in html and "no Pareto points" in html
-    assert "epnl_opt" not in data.runs
+    problems = {s.name: s.problem for s in data.steps if s.problem is not None}
+    assert set(problems) == {"rsm", "fuel_opt", "front"}
+    assert problems["fuel_opt"].startswith("summary.json: steps.fuel_opt.sense: expected a string (missing)")
+    for name, line in problems.items():
+        assert "\n" not in line and len(line) < 300 and "(rerun the step)" in line
+        section = doc.section({"rsm": "surfaces", "fuel_opt": "optima", "front": "pareto"}[name])
+        assert f"Step {name}: {line}." in _text(section)
+    assert "epnl_opt" not in data.runs and "fuel_opt" not in data.runs
+    assert "pick" in data.runs                                  # the readable entries are still used
+
+
+def test_a_selection_missing_a_field_is_one_line_and_the_front_is_still_shown(make_campaign, fast_figures):
+    c = make_campaign(with_search=True, n_doe=8)
+    pick = {k: v for k, v in c.summary["steps"]["pick"].items() if k != "trade_parameter"}
+    data, doc, html = _build(c, {"steps": {**c.summary["steps"], "pick": pick}}, c.records)
+    pareto = doc.section("pareto")
+    assert "steps.pick.trade_parameter: expected a number (missing) (rerun the step)" in _text(pareto)
+    assert pareto.figures() and not any(t.name == "selection_pick" for t in pareto.tables())

@@ -15,6 +15,7 @@ from workflows.report.collect import ReportData, collect_from_records, load_stud
 from workflows.report.export import FORMATS, ReportFiles, write_report
 from workflows.report.sections import ReportOptions
 from workflows.steps.base import Record
+from workflows.steps.results import ResultError, read_entry
 
 SUMMARY_NAME = "summary.json"
 STORE_NAME = "campaign.sqlite"
@@ -47,9 +48,13 @@ def requesting_steps(study_steps: Iterable[str], summary: Mapping[str, Any]) -> 
     """Names under which steps asked the store for evaluations: the pipeline's steps and those of
     ``study select`` (``select:<pareto model>``)."""
     names = list(study_steps) + list((summary.get("steps") or {}).keys())
-    for entry in (summary.get("selections") or {}).values():
-        if isinstance(entry, Mapping) and entry.get("pareto_model"):
-            names.append(f"select:{entry['pareto_model']}")
+    for choice, entry in (summary.get("selections") or {}).items():
+        try:
+            model = read_entry("select", entry, path=f"selections.{choice}").pareto_model
+        except ResultError:  # the report shows the selection's problem; its rows are listed anyway
+            continue
+        if model:
+            names.append(f"select:{model}")
     return list(dict.fromkeys(names))
 
 

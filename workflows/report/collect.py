@@ -9,6 +9,7 @@ section builders consume; nothing here draws or formats.
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
 import json
 import math
@@ -21,7 +22,6 @@ import numpy as np
 import pandas as pd
 
 from simulators.errors import InputError
-from workflows.report import keys
 from workflows.report.study_info import (  # noqa: F401 - re-exported: the report's data model
     Area,
     Corridor,
@@ -36,6 +36,10 @@ from workflows.report.study_info import (  # noqa: F401 - re-exported: the repor
     units_from_name,
 )
 from workflows.steps.base import Record
+from workflows.steps.results import ResultError, StepSummary, read_entry
+from workflows.steps.results.doe import DoeResult
+from workflows.steps.results.optimise import OptimiseResult
+from workflows.steps.results.select import SelectResult
 
 STATUSES = ("ok", "infeasible", "failed")
 
@@ -55,16 +59,30 @@ class Run:
 
 @dataclass(frozen=True)
 class StepResult:
-    """A pipeline step and, if it has run, its ``summary.json`` entry."""
+    """A pipeline step and, if it has run, its ``summary.json`` entry: as written (``entry``) and as
+    its step's typed result (``result``, :mod:`workflows.steps.results`); ``problem``: why the entry
+    could not be read as that result (one line ending in "rerun the step"; ``result`` is then None)."""
 
     name: str
     kind: str
     options: Mapping[str, Any]
     entry: Mapping[str, Any] | None
+    result: StepSummary | None = None
+    problem: str | None = None
 
     @property
     def has_run(self) -> bool:
         return self.entry is not None
+
+
+def step_result(name: str, kind: str, options: Mapping[str, Any], entry: Any, *, path: str) -> StepResult:
+    """A step with its entry read as its kind's result (:func:`workflows.steps.results.read_entry`)."""
+    if entry is None:
+        return StepResult(name, kind, options, None)
+    try:
+        return StepResult(name, kind, options, entry, read_entry(kind, entry, path=path))
+    except ResultError as error:
+        return StepResult(name, kind, options, entry if isinstance(entry, Mapping) else {}, None, str(error))
 
 
 @dataclass(frozen=True)
@@ -224,14 +242,14 @@ def _series_of(rec: Record, results_dir: Path) -> dict[str, np.ndarray]:
 
 
 def _verified_refs(step: StepResult) -> list[tuple[str, str | None, Mapping[str, float] | None]]:
-    """(label, key, design) of the simulated designs a step's summary entry names."""
-    entry = step.entry or {}
-    refs = []
-    if step.kind in ("optimise", "select"):
-        ver = keys.verified(entry)
-        if ver is not None:
-            refs.append((step.name, ver.get("key"), ver.get("design")))
-    return refs
+    """(label, key, design) of the simulated designs a step's result names: the verified optimum of an
+    ``optimise`` step (found by its design), the selected design of a ``select`` step (by its key)."""
+    r = step.result
+    if isinstance(r, OptimiseResult):
+        return [(step.name, None, r.design)]
+    if isinstance(r, SelectResult):
+        return [(step.name, r.record.key, r.design)]
+    return []
 
 
 def collect_from_records(
@@ -249,12 +267,13 @@ def collect_from_records(
     say = log or (lambda _m: None)
     entries = summary.get("steps", {}) if isinstance(summary, Mapping) else {}
     steps = tuple(
-        StepResult(p.name, p.kind, p.options, entries.get(p.name)) for p in study.pipeline
+        step_result(p.name, p.kind, p.options, entries.get(p.name), path=f"steps.{p.name}")
+        for p in study.pipeline
     )
-    # Entries of steps that the study no longer declares are still shown (kind if recorded).
+    # Entries of steps that the study no longer declares are still shown (by their recorded kind).
     declared = {p.name for p in study.pipeline}
     extra = [
-        StepResult(name, str(entry.get("kind", entry.get("step", "?"))), {}, entry)
+        step_result(name, str(entry.get("kind", "?")), {}, entry, path=f"steps.{name}")
         for name, entry in entries.items()
         if name not in declared and isinstance(entry, Mapping)
     ]
@@ -262,24 +281,26 @@ def collect_from_records(
     selections = summary.get("selections", {}) if isinstance(summary, Mapping) else {}
     if isinstance(selections, Mapping):
         for choice, entry in selections.items():
-            if isinstance(entry, Mapping):
-                extra.append(StepResult(f"study select: {choice}", "select",
-                                        {"pareto_model": entry.get("pareto_model")}, entry))
+            sel = step_result(f"study select: {choice}", "select", {}, entry, path=f"selections.{choice}")
+            model = sel.result.pareto_model if isinstance(sel.result, SelectResult) else None
+            extra.append(dataclasses.replace(sel, options={"pareto_model": model}))
     steps = steps + tuple(extra)
+    for step in steps:
+        if step.problem is not None:
+            say(f"report: step {step.name}: {step.problem}")
 
     status = list({r.key: r.status for r in records}.values())
     cached = 0
     step_wall = 0.0
     has_step_wall = False
-    for entry in entries.values():
-        if isinstance(entry, Mapping):
-            value = entry.get("cached")
-            if isinstance(value, int | float) and not isinstance(value, bool):
-                cached += int(value)
-            wall = entry.get("wall_time_s")
-            if isinstance(wall, int | float) and not isinstance(wall, bool):
-                step_wall += float(wall)
-                has_step_wall = True
+    for step in steps:
+        if step.name not in entries or step.result is None:
+            continue
+        if isinstance(step.result, DoeResult):
+            cached += step.result.cached
+        if step.result.wall_time_s is not None:
+            step_wall += float(step.result.wall_time_s)
+            has_step_wall = True
     counts = Counts(
         ok=status.count("ok"),
         failed=status.count("failed"),

@@ -11,11 +11,15 @@ import numpy as np
 import pandas as pd
 
 from workflows.report import figures as fig
-from workflows.report import keys
 from workflows.report.collect import ReportData, StepResult
 from workflows.report.document import Section, Text
 from workflows.report.sections import Log, ReportOptions, in_step, output_label, variable_label
 from workflows.report.tables import Table
+from workflows.steps.results.optimise import OptimiseResult, SearchHistory
+from workflows.steps.results.pareto import ParetoResult
+from workflows.steps.results.pareto_model import ParetoModelResult
+from workflows.steps.results.select import SelectResult
+from workflows.steps.results.surrogate import SurrogateResult
 
 PCT = 2  # decimals of percentages (as Tables 7.10-7.15)
 
@@ -35,6 +39,16 @@ def _rms(values) -> float:
     return math.sqrt(sum(v * v for v in vals) / len(vals)) if vals else math.nan
 
 
+def _numbers(values: Mapping[str, float | None] | None) -> dict[str, float]:
+    """The defined values of a per-output mapping of a result (None: undefined, e.g. Eq. 7.3 at 0)."""
+    return {k: float(v) for k, v in (values or {}).items() if v is not None}
+
+
+def unreadable(st: StepResult) -> Text | None:
+    """The line the report shows instead of a step whose summary entry is not its step's result."""
+    return Text(f"Step {st.name}: {st.problem}.") if st.problem is not None else None
+
+
 # ------------------------------------------------------------------------------------------ surfaces
 
 
@@ -46,26 +60,25 @@ def surfaces_section(data: ReportData, options: ReportOptions,
         return None
     blocks: list = []
     for st in steps:
-        quality = keys.surface_quality(st.entry or {})
-        if quality:
+        if not isinstance(st.result, SurrogateResult):
+            blocks.append(unreadable(st))
+            continue
+        r: SurrogateResult = st.result
+        if r.outputs:
             rows = []
-            for out, q in quality.items():
-                rows.append((out, data.study.output_units(out) or "-", q.get("method", "–"),
-                             q.get("n_points"), q.get("rms_rel_error_pct"), q.get("max_rel_error_pct"),
-                             q.get("nrmse_pct"), q.get("max_abs_error")))
+            for out, q in r.outputs.items():
+                v = q.validation
+                rows.append((out, data.study.output_units(out) or "-", q.method,
+                             *((v.n_points, v.rms_rel_error_pct, v.max_rel_error_pct, v.nrmse_pct,
+                                v.max_abs_error) if v is not None else (None,) * 5)))
             frame = pd.DataFrame(rows, columns=[
                 "Output", "Units", "Method", "LOO points", "LOO relative RMS error [%]",
                 "LOO max relative error [%]", "LOO RMS error / range [%]",
                 "LOO max abs. error [output units]"])
             frame = frame.dropna(axis=1, how="all")
-            e = st.entry or {}
-            excluded = e.get("excluded")
-            text = f"Step {st.name}: surfaces fitted on {e.get('n_train', '?')} successful evaluations"
-            if isinstance(excluded, Mapping):
-                parts = [f"{v} {k.replace('_', ' ')}" for k, v in excluded.items() if v]
-                text += f" (excluded: {', '.join(parts)})" if parts else " (none excluded)"
-            elif excluded is not None:
-                text += f" ({excluded} excluded: failed or infeasible)"
+            text = f"Step {st.name}: surfaces fitted on {r.n_train} successful evaluations"
+            parts = [f"{v} {k.replace('_', ' ')}" for k, v in r.excluded.items() if v]
+            text += f" (excluded: {', '.join(parts)})" if parts else " (none excluded)"
             blocks.append(Text(text + "."))
             blocks.append(Table(f"surface_quality_{st.name}", f"Surface quality ({st.name})", frame,
                                 "Leave-one-out cross-validation of each response surface.",
@@ -73,20 +86,16 @@ def surfaces_section(data: ReportData, options: ReportOptions,
                                           "LOO RMS error / range [%]": 3}))
         else:
             blocks.append(Text(f"Step {st.name}: its summary holds no per-output quality."))
-        corr = keys.correlation(st.entry or {})
-        if corr is not None and not data.steps_of("doe"):  # else the DOE section has the table
-            names, matrix = corr
-            frame = pd.DataFrame(matrix, columns=names)
-            frame.insert(0, "Output", names)
+        corr = r.correlation
+        if corr.matrix and not data.steps_of("doe"):  # else the DOE section has the table
+            frame = pd.DataFrame(corr.matrix, columns=corr.outputs)
+            frame.insert(0, "Output", corr.outputs)
             blocks.append(Table(f"correlation_{st.name}", f"Output correlation ({st.name})", frame,
-                                decimals={n: 3 for n in names}))
-        strong = keys.first(st.entry, "correlation.strongly_correlated")
-        threshold = keys.first(st.entry, "correlation.threshold")
-        if isinstance(strong, list) and threshold is not None:
-            pairs = [f"{' / '.join(p['outputs'])} (r = {p['r']:.3f})" for p in strong
-                     if isinstance(p, Mapping) and "outputs" in p and "r" in p]
+                                decimals={n: 3 for n in corr.outputs}))
+        if corr.threshold is not None:
+            pairs = [f"{' / '.join(p.outputs)} (r = {p.r:.3f})" for p in corr.strongly_correlated]
             blocks.append(Text(
-                f"Strongly correlated outputs (|r| >= {threshold}) on the training data: "
+                f"Strongly correlated outputs (|r| >= {corr.threshold}) on the training data: "
                 + (", ".join(pairs) if pairs else "none")
                 + ". An optimum for one of a strongly correlated pair is near-optimal for the other, so "
                   "one search may serve both (Goulos 2012, sec. 7.5.1)."))
@@ -141,61 +150,74 @@ def _contour(data: ReportData, st: StepResult, options: ReportOptions,
 
 
 def _optimum_values(data: ReportData, st: StepResult) -> dict:
-    e = st.entry or {}
+    r: OptimiseResult = st.result
     run = data.runs.get(st.name)
-    ver = keys.verified(e) or {}
-    sim = dict(ver.get("outputs") or {})
+    sim = dict(r.simulated or {})
     if run is not None:
         sim = {**run.outputs, **sim}
-    pred = keys.predicted(e)
-    err = keys.rsm_error_pct(e) or {
+    pred = dict(r.predicted)
+    err = _numbers(r.rsm_error_pct) or {
         k: rel_error_pct(pred[k], sim[k]) for k in pred if k in sim and math.isfinite(sim[k])}
     base = data.baseline.outputs if data.baseline else {}
-    trade = keys.tradeoff_pct(e) or {
+    trade = _numbers(r.tradeoff_vs_baseline_pct) or {
         k: change_pct(sim[k], base[k]) for k in sim if k in base and math.isfinite(base[k])}
-    design = dict(ver.get("design") or (run.design if run else {}))
+    design = dict(r.design or (run.design if run else {}))
     return {"sim": sim, "pred": pred, "err": err, "trade": trade, "design": design}
+
+
+def history(h: SearchHistory) -> dict[str, list[tuple[float, float]]]:
+    """Convergence histories for the figure: ``{"SAE": [(generation, best)], "SLSQP": [(iteration,
+    objective)]}``; SAE restarts (``run`` > 0) get their own series ``SAE run N``."""
+    out: dict[str, list[tuple[float, float]]] = {}
+    runs = sorted({row.run for row in h.sae})
+    for run in runs:
+        label = "SAE" if len(runs) == 1 else f"SAE run {run}"
+        out[label] = [(float(row.generation), float(row.best)) for row in h.sae if row.run == run]
+    out["SLSQP"] = [(float(row.iteration), float(row.objective)) for row in h.sqp]
+    return {k: v for k, v in out.items() if v}
+
+
+def _optimum_notes(r: OptimiseResult) -> list[str]:
+    s = r.search
+    notes = ["constraints: " + ", ".join(r.constraints)] if r.constraints else []
+    sae = "converged" if s.sae_converged else "not converged"
+    notes.append(f"SAE {s.sae_generations} generations ({sae}), SLSQP {s.sqp_iterations} iterations")
+    refine = r.refinement
+    if refine is not None:
+        strategy = (refine.strategy or "global").replace("_", " ")
+        start = refine.trust_region_start
+        notes.append(f"refinement ({strategy}"
+                     + (", started from the best design of the training data"
+                        if start is not None and start.source == "training data" else "")
+                     + f"): {refine.extra_simulations} extra simulations, "
+                     f"{'converged' if refine.converged else 'not converged'} to "
+                     f"{refine.max_error_pct} % for every output")
+    if r.status != "ok":
+        notes.append(f"the simulated optimum is {r.status}")
+    return notes
 
 
 def optima_section(data: ReportData, log: Log) -> Section | None:
     steps = data.steps_of("optimise")
     if not steps:
         return None
+    blocks: list = [unreadable(st) for st in steps if st.problem is not None]
+    steps = [st for st in steps if isinstance(st.result, OptimiseResult)]
+    if not steps:
+        return Section("optima", "Optima", blocks)
     values = {st.name: _optimum_values(data, st) for st in steps}
-    blocks: list = []
-    objs = ", ".join(f"{st.name}: {keys.objective(st.entry or {}) or st.options.get('objective', '?')}"
-                     for st in steps)
+    objs = ", ".join(f"{st.name}: {st.result.objective}" for st in steps)
     blocks.append(Text(f"Single-objective searches on the response surfaces (SAE then SLSQP), each "
                        f"optimum then simulated directly. Objectives: {objs}. Reported optima are the "
                        f"simulated values."))
     for st in steps:
-        e = st.entry or {}
-        notes = []
-        if e.get("constraints"):
-            notes.append("constraints: " + ", ".join(str(c) for c in e["constraints"]))
-        search = e.get("search")
-        if isinstance(search, Mapping):
-            notes.append(f"SAE {search.get('sae_generations', '?')} generations"
-                         f" ({'converged' if search.get('sae_converged') else 'not converged'}), "
-                         f"SLSQP {search.get('sqp_iterations', '?')} iterations")
-        refine = e.get("refinement")
-        if isinstance(refine, Mapping) and refine.get("extra_simulations") is not None:
-            strategy = str(refine.get("strategy") or "global").replace("_", " ")
-            start = refine.get("trust_region_start") or {}
-            notes.append(f"refinement ({strategy}"
-                         + (", started from the best design of the training data"
-                            if start.get("source") == "training data" else "")
-                         + f"): {refine['extra_simulations']} extra simulations, "
-                         f"{'converged' if refine.get('converged') else 'not converged'} to "
-                         f"{refine.get('max_error_pct', '?')} % for every output")
-        if e.get("status") not in (None, "ok"):
-            notes.append(f"the simulated optimum is {e['status']}")
+        notes = _optimum_notes(st.result)
         if notes:
             blocks.append(Text(f"{st.name}: " + "; ".join(notes) + "."))
-        hist = keys.history(st.entry or {})
-        objective = keys.objective(st.entry or {}) or str(st.options.get("objective", "objective"))
+        objective = st.result.objective
         log(f"report: figure convergence {st.name}")
-        conv = fig.convergence(hist, ylabel=output_label(data, objective), name=f"convergence_{st.name}",
+        conv = fig.convergence(history(st.result.history), ylabel=output_label(data, objective),
+                               name=f"convergence_{st.name}",
                                title=f"Optimisation of {objective} ({st.name})")
         if conv is not None:
             blocks.append(conv)
@@ -207,9 +229,11 @@ def optima_section(data: ReportData, log: Log) -> Section | None:
     blocks.append(Table("optima_design", "Design variables at the optima", pd.DataFrame(
         var_rows, columns=["Variable", "Units", "Lower bound", "Upper bound", "Baseline",
                            *[st.name for st in steps]])))
-    outs = sorted({k for st in steps for k in values[st.name]["sim"]},
-                  key=lambda n: [o.name for o in data.study.outputs].index(n)
-                  if n in [o.name for o in data.study.outputs] else 999)
+    # the study's outputs in its order, then the others as the optima's simulations list them (a set's
+    # order would change from run to run)
+    study_outputs = [o.name for o in data.study.outputs]
+    outs = sorted(dict.fromkeys(k for st in steps for k in values[st.name]["sim"]),
+                  key=lambda n: study_outputs.index(n) if n in study_outputs else len(study_outputs))
     # Simulated outputs per optimum with the baseline.
     base = data.baseline.outputs if data.baseline else {}
     sim_rows = [[o, data.study.output_units(o) or "-", base.get(o, math.nan),
@@ -243,10 +267,57 @@ def optima_section(data: ReportData, log: Log) -> Section | None:
 def _select_for(data: ReportData, pareto: StepResult) -> list[StepResult]:
     """Select steps downstream of a pareto step (select -> pareto_model -> pareto)."""
     models = {s.name for s in data.steps_of("pareto_model")
-              if (s.options.get("pareto") or keys.first(s.entry, "pareto")) == pareto.name}
+              if (s.options.get("pareto") or _model_front(s)) == pareto.name}
     return [s for s in data.steps_of("select")
-            if (s.options.get("pareto_model") or keys.first(s.entry, "pareto_model")) in models
+            if (s.options.get("pareto_model") or _selection_model(s)) in models
             or (s.options.get("pareto") == pareto.name)]
+
+
+def _model_front(st: StepResult) -> str | None:
+    return st.result.pareto if isinstance(st.result, ParetoModelResult) else None
+
+
+def _selection_model(st: StepResult) -> str | None:
+    return st.result.pareto_model if isinstance(st.result, SelectResult) else None
+
+
+def _front_facts(r: ParetoResult) -> list[str]:
+    """What the text says of a front: its size and method, subproblems, refinement, local optima found
+    by earlier searches, kept points and the indicators."""
+    method = "NSGA-II" if r.method == "nsga2" else "NBI"
+    facts = [f"{len(r.points)} Pareto points of {', '.join(r.objectives)} on the response surfaces "
+             f"({method})",
+             f"{r.subproblems} subproblems", f"{r.dominated_filtered} dominated points filtered",
+             f"{len(r.infeasible_subproblems)} infeasible subproblems"]
+    if r.spacing_cv is not None:
+        facts.append(f"spacing coefficient of variation {r.spacing_cv:.3f}")
+    refine = r.refinement
+    if refine is not None and refine.rounds:
+        last = refine.rounds[-1]
+        worst, rms_err = last.max_error_pct, last.rms_error_pct
+        state = "converged" if refine.converged else "not converged"
+        facts.append(
+            f"refined in {len(refine.rounds)} rounds with {refine.extra_simulations} "
+            f"extra simulations, {state} to {refine.max_error_pct} %"
+            + (f" (last round: largest RSM error {worst:.2f} %, RMS {rms_err:.2f} %)"
+               if worst is not None else ""))
+    for note in r.better_than_optima:
+        facts.append(f"simulated front point {note.point} has {note.objective} "
+                     f"{note.front_value:.4g}, better than the optimum of {note.optimum_step} "
+                     f"({note.optimum_value:.4g}"
+                     + (f", by {note.better_pct:.1f} %" if note.better_pct is not None else "")
+                     + "): that search found a local optimum")
+    facts.append(f"{r.kept_points} points kept (not dominated by a simulation, within the "
+                 "refinement threshold)")
+    ind = r.indicators
+    if ind is not None:
+        gd_, igd_ = ind.gd_simulated_to_predicted, ind.igd_simulated_to_predicted
+        text = (f"hypervolume (normalised, reference 1.1) {ind.hypervolume_simulated:.4f} "
+                f"simulated vs {ind.hypervolume_predicted:.4f} predicted")
+        if gd_ is not None and igd_ is not None:
+            text += f", GD {gd_:.4f} and IGD {igd_:.4f} of the simulated points to the predicted front"
+        facts.append(text)
+    return facts
 
 
 def pareto_section(data: ReportData, log: Log) -> Section | None:
@@ -255,58 +326,23 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
         return None
     blocks: list = []
     for st in steps:
-        e = st.entry or {}
-        objs = keys.objectives(e) or [str(o) for o in st.options.get("objectives", [])]
-        points = keys.pareto_points(e)
+        if not isinstance(st.result, ParetoResult):
+            blocks.append(unreadable(st))
+            continue
+        r: ParetoResult = st.result
+        objs, points = r.objectives, r.points
         if len(objs) < 2 or not points:
             blocks.append(Text(f"Step {st.name}: no Pareto points in its summary."))
             continue
-        method = "NSGA-II" if e.get("method") == "nsga2" else "NBI"
-        facts = [f"{len(points)} Pareto points of {', '.join(objs)} on the response surfaces ({method})"]
-        for key, what in (("subproblems", "subproblems"),
-                          ("dominated_filtered", "dominated points filtered")):
-            if isinstance(e.get(key), int):
-                facts.append(f"{e[key]} {what}")
-        if isinstance(e.get("infeasible_subproblems"), list):
-            facts.append(f"{len(e['infeasible_subproblems'])} infeasible subproblems")
-        if isinstance(e.get("spacing_cv"), int | float):
-            facts.append(f"spacing coefficient of variation {e['spacing_cv']:.3f}")
-        refine = e.get("refinement")
-        if isinstance(refine, Mapping) and isinstance(refine.get("rounds"), list) and refine["rounds"]:
-            last = refine["rounds"][-1]
-            worst, rms_err = last.get("max_error_pct"), last.get("rms_error_pct")
-            state = "converged" if refine.get("converged") else "not converged"
-            facts.append(
-                f"refined in {len(refine['rounds'])} rounds with {refine.get('extra_simulations', '?')} "
-                f"extra simulations, {state} to {refine.get('max_error_pct', '?')} %"
-                + (f" (last round: largest RSM error {worst:.2f} %, RMS {rms_err:.2f} %)"
-                   if isinstance(worst, int | float) and isinstance(rms_err, int | float) else ""))
-        for note in e.get("better_than_optima") or []:
-            better = note.get("better_pct")
-            facts.append(f"simulated front point {note['point']} has {note['objective']} "
-                         f"{note['front_value']:.4g}, better than the optimum of {note['optimum_step']} "
-                         f"({note['optimum_value']:.4g}"
-                         + (f", by {better:.1f} %" if isinstance(better, int | float) else "")
-                         + "): that search found a local optimum")
-        if isinstance(e.get("kept_points"), int):
-            facts.append(f"{e['kept_points']} points kept (not dominated by a simulation, within the "
-                         f"refinement threshold)")
-        ind = e.get("indicators")
-        if isinstance(ind, Mapping) and isinstance(ind.get("hypervolume_simulated"), int | float):
-            gd_, igd_ = ind.get("gd_simulated_to_predicted"), ind.get("igd_simulated_to_predicted")
-            text = (f"hypervolume (normalised, reference 1.1) {ind['hypervolume_simulated']:.4f} "
-                    f"simulated vs {ind['hypervolume_predicted']:.4f} predicted")
-            if isinstance(gd_, int | float) and isinstance(igd_, int | float):
-                text += f", GD {gd_:.4f} and IGD {igd_:.4f} of the simulated points to the predicted front"
-            facts.append(text)
-        blocks.append(Text(f"Step {st.name}: " + "; ".join(facts) + "."))
+        blocks.append(Text(f"Step {st.name}: " + "; ".join(_front_facts(r)) + "."))
         a, b = objs[:2]
-        pred = np.array([[p["predicted"].get(a, math.nan), p["predicted"].get(b, math.nan)] for p in points])
-        simulated = [p for p in points if p["simulated"] and a in p["simulated"] and b in p["simulated"]]
-        ver = np.array([[p["simulated"][a], p["simulated"][b]] for p in simulated if not p.get("excluded")])
-        dropped = np.array([[p["simulated"][a], p["simulated"][b]] for p in simulated if p.get("excluded")])
-        errors = [abs(v) for p in simulated for k, v in (p.get("rsm_error_pct") or {}).items()
-                  if k in (a, b) and isinstance(v, int | float)]
+        predicted = [{**p.predicted, **p.predicted_objectives} for p in points]
+        pred = np.array([[q.get(a, math.nan), q.get(b, math.nan)] for q in predicted])
+        simulated = [p for p in points if p.simulated and a in p.simulated and b in p.simulated]
+        ver = np.array([[p.simulated[a], p.simulated[b]] for p in simulated if p.excluded is None])
+        dropped = np.array([[p.simulated[a], p.simulated[b]] for p in simulated if p.excluded is not None])
+        errors = [abs(v) for p in simulated for k, v in (p.rsm_error_pct or {}).items()
+                  if k in (a, b) and v is not None]
         selects = _select_for(data, st)
         sel_run = next((data.runs[s.name] for s in selects if s.name in data.runs), None)
         selected = (np.array([sel_run.outputs.get(a, math.nan), sel_run.outputs.get(b, math.nan)])
@@ -321,10 +357,9 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
                                        excluded=dropped if len(dropped) else None,
                                        rsm_error_pct=max(errors) if errors else None))
         rows = []
-        for i, p in enumerate(points):
-            sim = p["simulated"] or {}
-            rows.append([i, *[p["predicted"].get(o, math.nan) for o in objs],
-                         *[sim.get(o, math.nan) for o in objs]])
+        for i, (p, q) in enumerate(zip(points, predicted, strict=True)):
+            sim = p.simulated or {}
+            rows.append([i, *[q.get(o, math.nan) for o in objs], *[sim.get(o, math.nan) for o in objs]])
         cols = ["Point", *[f"{o} predicted" for o in objs], *[f"{o} simulated" for o in objs]]
         units = {f"{o} {w}": data.study.output_units(o) for o in objs for w in ("predicted", "simulated")}
         frame = pd.DataFrame(rows, columns=cols).rename(
@@ -337,28 +372,28 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
 
 
 def _selection_blocks(data: ReportData, sel: StepResult) -> list:
-    e = sel.entry or {}
+    if not isinstance(sel.result, SelectResult):
+        return [unreadable(sel)]
+    r: SelectResult = sel.result
     run = data.runs.get(sel.name)
-    ver = keys.verified(e) or {}
-    sim = {**(run.outputs if run else {}), **(ver.get("outputs") or {})}
+    sim = {**(run.outputs if run else {}), **(r.simulated or {})}
     base = data.baseline.outputs if data.baseline else {}
-    change = keys.tradeoff_pct(e) or {k: change_pct(sim[k], base[k]) for k in sim if k in base}
-    err = keys.model_error_pct(e)
-    pred = keys.predicted(e)
-    if not err and pred:
-        err = {k: rel_error_pct(pred[k], sim[k]) for k in pred if k in sim}
+    change = _numbers(r.change_vs_baseline_pct) or {k: change_pct(sim[k], base[k]) for k in sim if k in base}
+    err = _numbers(r.pareto_model_error_pct)
+    if not err and r.predicted:
+        err = {k: rel_error_pct(r.predicted[k], sim[k]) for k in r.predicted if k in sim}
     outs = [o.name for o in data.study.outputs if o.name in sim] or sorted(sim)
     rows = [[o, data.study.output_units(o) or "-", base.get(o, math.nan), sim.get(o, math.nan),
              change.get(o, math.nan), err.get(o, math.nan)] for o in outs]
     frame = pd.DataFrame(rows, columns=["Output", "Units", "Baseline", "Selected (simulated)",
                                         "Relative to baseline [%]", "Pareto-model relative error [%]"])
     frame = frame.dropna(axis=1, how="all")
-    rms = keys.rms_pct(e, err) if err else None
-    trade = keys.first(e, "choice")
-    text = f"Selection {sel.name}" + (f" ({trade})" if trade is not None else "") + ": simulated directly."
-    if rms is not None:
+    # the RMS over the outputs of Eq. 7.3 (the step's own ``rms``, else over the errors shown)
+    rms = err.get("rms", _rms(v for k, v in err.items() if k != "rms")) if err else None
+    text = f"Selection {sel.name} ({r.choice}): simulated directly."
+    if rms is not None and math.isfinite(rms):
         text += f" RMS of the Pareto-model relative errors: {rms:.2f} %."
-    design = ver.get("design") or (run.design if run else {})
+    design = r.design or (run.design if run else {})
     var_rows = [[v.name, v.units, v.baseline, design.get(v.name, math.nan)] for v in data.study.variables]
     return [
         Text(text),

@@ -15,6 +15,8 @@ from workflows.report import figures as fig
 from workflows.report.collect import ReportData, Run
 from workflows.report.document import Section, Text
 from workflows.report.tables import Table, header
+from workflows.steps.results.doe import DoeResult
+from workflows.steps.results.report import ReportWriting
 
 Log = Callable[[str], None]
 
@@ -81,7 +83,9 @@ def in_step(frame: pd.DataFrame, step: str) -> np.ndarray:
 def _state(step) -> str:
     if not step.has_run:
         return "not run"
-    return "this report" if (step.entry or {}).get("writing") else "done"
+    if step.problem is not None:
+        return "summary unreadable (rerun the step)"
+    return "this report" if isinstance(step.result, ReportWriting) else "done"
 
 
 
@@ -218,11 +222,14 @@ def doe_section(data: ReportData, options: ReportOptions, log: Log) -> Section |
     blocks: list = []
     rows = []
     for st in doe_steps:
-        e = st.entry or {}
+        r = st.result if isinstance(st.result, DoeResult) else None
+        if r is None:
+            blocks.append(Text(f"Step {st.name}: {st.problem}."))
         mine = ev[in_step(ev, st.name)]
-        rows.append((st.name, e.get("method", st.options.get("method", "–")), e.get("requested", len(mine)),
-                     e.get("evaluated", "–"), e.get("cached", "–"), int((mine["status"] == "ok").sum()),
-                     int((mine["status"] == "infeasible").sum()), int((mine["status"] == "failed").sum())))
+        rows.append((st.name, r.method if r else st.options.get("method", "–"),
+                     r.requested if r else len(mine), r.evaluated if r else "–", r.cached if r else "–",
+                     int((mine["status"] == "ok").sum()), int((mine["status"] == "infeasible").sum()),
+                     int((mine["status"] == "failed").sum())))
     blocks.append(Table("doe_counts", "Samples", pd.DataFrame(rows, columns=[
         "Step", "Method", "Requested", "Simulated in the last run", "Cached", "ok", "infeasible", "failed"])))
     chosen = np.zeros(len(ev), dtype=bool)

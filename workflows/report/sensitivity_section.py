@@ -6,9 +6,6 @@ pipeline step (``summary.json`` ``sensitivity.<method>``) are shown too."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 import numpy as np
 import pandas as pd
 
@@ -17,26 +14,35 @@ from workflows.report.collect import ReportData
 from workflows.report.document import Section, Text
 from workflows.report.sections import Log
 from workflows.report.tables import Table
+from workflows.steps.results import ResultError, read_entry
+from workflows.steps.results.sensitivity import SensitivityResult
+from workflows.steps.results.uncertainty import UncertaintySummary
 
 plt = fig.plt
 
 
-def sensitivity_entries(data: ReportData) -> list[tuple[str, Mapping[str, Any]]]:
-    """(name, summary entry) of every sensitivity result of the campaign, pipeline steps first."""
-    found = [(s.name, s.entry) for s in data.steps_of("sensitivity") if s.entry and "indices" in s.entry]
-    extra = (data.summary or {}).get("sensitivity") or {}
-    found += [(f"sensitivity_{m}", e) for m, e in extra.items() if isinstance(e, Mapping) and "indices" in e]
+def sensitivity_entries(data: ReportData) -> list[tuple[str, SensitivityResult | str]]:
+    """(name, result) of every sensitivity result of the campaign, pipeline steps first; the result is
+    the one-line problem instead when the entry cannot be read."""
+    found: list[tuple[str, SensitivityResult | str]] = [
+        (s.name, s.result if s.result is not None else str(s.problem)) for s in data.steps_of("sensitivity")]
+    for method, entry in ((data.summary or {}).get("sensitivity") or {}).items():
+        try:
+            found.append((f"sensitivity_{method}",
+                          read_entry("sensitivity", entry, path=f"sensitivity.{method}")))
+        except ResultError as error:
+            found.append((f"sensitivity_{method}", str(error)))
     return found
 
 
-def sobol_bars(entry: Mapping[str, Any], output: str, name: str, title: str) -> fig.Figure:
+def sobol_bars(entry: SensitivityResult, output: str, name: str, title: str) -> fig.Figure:
     """Grouped bars of S1 and ST of each variable for one output, with the bootstrap half-widths."""
-    variables = list(entry["variables"])
-    table = entry["indices"][output]
-    s1 = np.array([table[v]["S1"] for v in variables])
-    st = np.array([table[v]["ST"] for v in variables])
-    e1 = np.array([table[v]["S1_conf"] for v in variables])
-    et = np.array([table[v]["ST_conf"] for v in variables])
+    variables = list(entry.variables)
+    table = entry.indices[output]
+    s1 = np.array([table[v].S1 for v in variables])
+    st = np.array([table[v].ST for v in variables])
+    e1 = np.array([table[v].S1_conf for v in variables])
+    et = np.array([table[v].ST_conf for v in variables])
     x = np.arange(len(variables))
     f, ax = plt.subplots(figsize=(max(5.0, 0.55 * len(variables) + 2.0), 3.6))
     ax.bar(x - 0.2, s1, 0.4, yerr=e1, capsize=2, label="first order S1")
@@ -47,18 +53,17 @@ def sobol_bars(entry: Mapping[str, Any], output: str, name: str, title: str) -> 
     ax.axhline(0.0, color="0.3", lw=0.6)
     ax.set_title(title)
     ax.legend()
-    level = entry.get("conf_level", 0.95)
-    caption = (f"Bars: SALib estimates from {entry['n_evaluations']} surface evaluations (Saltelli "
-               f"sample, N = {entry['n_base']}); whiskers: {level:.0%} bootstrap intervals.")
+    caption = (f"Bars: SALib estimates from {entry.n_evaluations} surface evaluations (Saltelli "
+               f"sample, N = {entry.n_base}); whiskers: {entry.conf_level:.0%} bootstrap intervals.")
     return fig.render(f, name, title, caption)
 
 
-def morris_plot(entry: Mapping[str, Any], output: str, units: str, name: str, title: str) -> fig.Figure:
+def morris_plot(entry: SensitivityResult, output: str, units: str, name: str, title: str) -> fig.Figure:
     """mu* against sigma of each variable for one output (Morris 1991; Campolongo et al. 2007)."""
-    variables = list(entry["variables"])
-    table = entry["indices"][output]
-    mu_star = np.array([table[v]["mu_star"] for v in variables])
-    sigma = np.array([table[v]["sigma"] for v in variables])
+    variables = list(entry.variables)
+    table = entry.indices[output]
+    mu_star = np.array([table[v].mu_star for v in variables])
+    sigma = np.array([table[v].sigma for v in variables])
     f, ax = plt.subplots(figsize=(5.6, 4.2))
     ax.scatter(mu_star, sigma, color=fig.COLOURS[0], zorder=3)
     for v, a, b in zip(variables, mu_star, sigma, strict=True):
@@ -73,28 +78,30 @@ def morris_plot(entry: Mapping[str, Any], output: str, units: str, name: str, ti
     ax.set_ylim(bottom=0)
     ax.set_title(title)
     ax.legend()
-    used = table.get("trajectories_used", entry.get("trajectories"))
-    caption = (f"{used} of {entry['trajectories']} trajectories ({entry['num_levels']}-level grid) "
+    caption = (f"{table['trajectories_used']} of {entry.trajectories} trajectories "
+               f"({entry.num_levels}-level grid) "
                "simulated without failure.")
     return fig.render(f, name, title, caption)
 
 
-def _table(entry: Mapping[str, Any], output: str, fields: tuple[str, ...]) -> pd.DataFrame:
-    rows = [[v, *(entry["indices"][output][v][k] for k in fields)] for v in entry["variables"]]
+def _table(entry: SensitivityResult, output: str, fields: tuple[str, ...]) -> pd.DataFrame:
+    rows = [[v, *(getattr(entry.indices[output][v], k) for k in fields)] for v in entry.variables]
     return pd.DataFrame(rows, columns=["Variable", *fields])
 
 
-def _blocks(data: ReportData, name: str, entry: Mapping[str, Any], log: Log) -> list:
-    sobol = entry["method"] == "sobol"
+def _blocks(data: ReportData, name: str, entry: SensitivityResult | str, log: Log) -> list:
+    if isinstance(entry, str):
+        return [Text(f"{name}: {entry}.")]
+    sobol = entry.method == "sobol"
     blocks: list = [Text(
         f"{name}: Sobol' first-order (S1) and total (ST) indices on the surfaces of "
-        f"{entry.get('surrogate')}: the share of each output's variance due to each design variable "
+        f"{entry.surrogate}: the share of each output's variance due to each design variable "
         "alone and with its interactions (tied inputs count as their one variable)."
         if sobol else
-        f"{name}: Morris elementary effects on {entry['trajectories']} simulated trajectories "
-        f"({entry['trajectories'] * (len(entry['variables']) + 1)} simulations): mu* ranks the "
+        f"{name}: Morris elementary effects on {entry.trajectories} simulated trajectories "
+        f"({entry.trajectories * (len(entry.variables) + 1)} simulations): mu* ranks the "
         "variables' influence, sigma shows non-linearity and interactions.")]
-    for out in entry["indices"]:
+    for out in entry.indices:
         title = f"{'Sobol indices' if sobol else 'Morris screening'} of {out} ({name})"
         log(f"report: figure {title}")
         if sobol:
@@ -108,35 +115,36 @@ def _blocks(data: ReportData, name: str, entry: Mapping[str, Any], log: Log) -> 
     return blocks
 
 
-def uncertainty_table(name: str, entry: Mapping[str, Any]) -> Table:
+def uncertainty_table(name: str, entry: UncertaintySummary) -> Table:
     """Per design and output: the distribution over the parameter sample and the paired change
     against the reference (in %), with the unpaired spread for comparison."""
-    lo, hi = (f"p{p:g}" for p in entry.get("percentiles", (5, 95)))
+    lo, hi = (f"p{p:g}" for p in entry.percentiles)
     rows = []
-    for label, d in entry["designs"].items():
-        for out, stats in d["outputs"].items():
-            c = (d.get("change") or {}).get(out) or {}
-            pct = c.get("paired_pct") or {}
+    for label, d in entry.designs.items():
+        for out, stats in d.outputs.items():
+            c = (d.change or {}).get(out)
+            pct = c.paired_pct if c is not None else {}
             rows.append([label, out, stats.get("mean"), stats.get(lo), stats.get(hi), pct.get("mean"),
-                         pct.get(lo), pct.get(hi), c.get("unpaired_std_pct")])
+                         pct.get(lo), pct.get(hi), c.unpaired_std_pct if c is not None else None])
     frame = pd.DataFrame(rows, columns=[
-        "Design", "Output", "Mean", lo, hi, f"Change vs {entry['reference']} [%] (paired mean)",
+        "Design", "Output", "Mean", lo, hi, f"Change vs {entry.reference} [%] (paired mean)",
         f"paired {lo} [%]", f"paired {hi} [%]", "unpaired std [%]"])
-    text = ", ".join(f"{p['name']} = {p['parameter']} ({p['distribution']})" for p in entry["parameters"])
+    text = ", ".join(f"{p['name']} = {p['parameter']} ({p['distribution']})" for p in entry.parameters)
     return Table(f"uncertainty_{name}", f"Outputs under uncertain parameters ({name})", frame,
-                 f"{entry['samples']} Latin-hypercube samples of {text}; every design simulated at every "
+                 f"{entry.samples} Latin-hypercube samples of {text}; every design simulated at every "
                  "sample (paired changes: same parameter values).")
 
 
 def sensitivity_section(data: ReportData, log: Log) -> Section | None:
     """The section, or ``None`` when no sensitivity or uncertainty result exists."""
     entries = sensitivity_entries(data)
-    uncertain = [s for s in data.steps_of("uncertainty") if s.entry and "designs" in s.entry]
+    uncertain = data.steps_of("uncertainty")
     if not entries and not uncertain:
         return None
     blocks: list = []
     for name, entry in entries:
         blocks += _blocks(data, name, entry, log)
     for st in uncertain:
-        blocks.append(uncertainty_table(st.name, st.entry))
+        blocks.append(uncertainty_table(st.name, st.result) if isinstance(st.result, UncertaintySummary)
+                      else Text(f"Step {st.name}: {st.problem}."))
     return Section("sensitivity", "Sensitivity and uncertainty", blocks)

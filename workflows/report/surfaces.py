@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from workflows.steps.results import ResultError, read_entry
+
 Predictor = Callable[[np.ndarray], Mapping[str, np.ndarray]]
 
 
@@ -54,10 +56,11 @@ def load_predictors(ctx: Any, summary: Mapping[str, Any]) -> dict[str, Predictor
     """Predictors of the surrogate steps that have run, by step name (``ctx`` has ``load_artifact``)."""
     out: dict[str, Predictor] = {}
     for name, entry in (summary.get("steps") or {}).items():
-        if not isinstance(entry, Mapping) or entry.get("kind") != "surrogate":
+        if not isinstance(entry, Mapping) or entry.get("kind") != "surrogate" or ctx is None:
             continue
-        inputs_hash = entry.get("artifact_hash")
-        if not inputs_hash or ctx is None:
+        try:
+            inputs_hash = read_entry("surrogate", entry, path=f"steps.{name}").artifact_hash
+        except ResultError:  # the report says so in its surfaces section; no contour plot
             continue
         try:
             obj = ctx.load_artifact(name, inputs_hash=inputs_hash)

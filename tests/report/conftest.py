@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
+from surrogates.validation import ValidationReport
 from workflows.steps.base import Record
 from workflows.steps.results import to_entry
 from workflows.steps.results.base import BaselineRun, RecordRef
@@ -31,7 +32,6 @@ from workflows.steps.results.surrogate import (
     CorrelatedPair,
     Correlation,
     SurfaceOutput,
-    SurfaceQuality,
     SurrogateResult,
 )
 
@@ -154,7 +154,7 @@ class Campaign:
         """Entries written as the search steps write them: their results (workflows/steps/results/)
         through the summary's codec."""
         s = self.summary["steps"]
-        quality = {o: SurfaceOutput("rbf", SurfaceQuality(55, 0.5 + i, 2.0 + i, 0.1, 1.0 + i, 0.2))
+        quality = {o: SurfaceOutput("rbf", ValidationReport(55, 0.5 + i, 2.0 + i, 0.1, 1.0 + i, 0.2))
                    for i, o in enumerate(OUTPUTS)}
         s["rsm"] = to_entry(SurrogateResult(
             artifact_hash="0" * 20, data=["doe"], n_train=55, excluded={"failed": 3, "infeasible": 3},

@@ -66,6 +66,21 @@ def test_report_step_writes_every_section_of_the_search_pipeline(zdt):
     assert (ev["status"] == "ok").all() and len(ev) == entry["evaluations"]
 
 
+def test_every_entry_the_pipeline_writes_reads_back_as_its_steps_result(zdt):
+    from workflows.steps.results import read_entry, to_entry
+
+    path, results, summary = zdt
+    on_disk = json.loads((results / "summary.json").read_text(encoding="utf-8"))
+    kinds = {}
+    for name, entry in on_disk["steps"].items():
+        result = read_entry(entry["kind"], entry, path=f"steps.{name}")   # strict: raises if not
+        kinds[name] = type(result).__name__
+        assert to_entry(result) == entry
+    assert kinds == {"doe": "DoeResult", "rsm": "SurrogateResult", "f2_opt": "OptimiseResult",
+                     "front": "ParetoResult", "front_model": "ParetoModelResult", "pick": "SelectResult",
+                     "report": "ReportResult"}
+
+
 def test_report_tables_agree_with_the_store(zdt):
     path, results, summary = zdt
     optimum = summary["steps"]["f2_opt"]

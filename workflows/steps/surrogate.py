@@ -38,10 +38,11 @@ from simulators.errors import InputError
 from surrogates.persistence import save
 from surrogates.rbf import KERNELS
 from surrogates.surface_set import METHODS, SurfaceSet
+from surrogates.validation import ValidationReport
 from workflows.steps.artifacts import earlier_artifact
 from workflows.steps.base import OptionContext, Step, StepContext
 from workflows.steps.results.codec import from_entry
-from workflows.steps.results.surrogate import Correlation, SurfaceOutput, SurfaceQuality, SurrogateResult
+from workflows.steps.results.surrogate import Correlation, SurfaceOutput, SurrogateResult
 
 _KEYS = (
     "feasibility",
@@ -342,7 +343,7 @@ class SurrogateStep(Step):
             outputs={
                 name: SurfaceOutput(
                     method=surfaces.methods[name],
-                    validation=SurfaceQuality(**quality[name]) if quality.get(name) else None,
+                    validation=ValidationReport(**quality[name]) if quality.get(name) else None,
                     nugget=learned[name]["nugget"][0] if "nugget" in learned[name] else None,
                     hyperparameter_warning=notes[name] or None,
                 )

@@ -5,31 +5,20 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
+from surrogates.validation import ValidationReport
 from workflows.steps.results.base import StepSummary
 from workflows.steps.results.codec import omitted_if_none
 
 
 @dataclass(frozen=True)
-class SurfaceQuality:
-    """Leave-one-out quality of one output's surface (:class:`surrogates.validation.ValidationReport`):
-    relative errors in percent (Eq. 7.3), absolute errors in the output's units, NRMSE in percent of
-    the output's range."""
-
-    n_points: int
-    rms_rel_error_pct: float
-    max_rel_error_pct: float
-    rms_error: float
-    max_abs_error: float
-    nrmse_pct: float
-
-
-@dataclass(frozen=True)
 class SurfaceOutput:
-    """One output's surface: its method, LOO ``validation`` (None: not validated), the trained
+    """One output's surface: its method, leave-one-out ``validation`` (relative errors in percent,
+    Eq. 7.3; absolute errors in the output's units; NRMSE in percent of its range; None: not validated:
+    :class:`surrogates.validation.ValidationReport`), the trained
     Kriging nugget and the warning of a hyper-parameter at its bound (each only when there is one)."""
 
     method: str
-    validation: SurfaceQuality | None
+    validation: ValidationReport | None
     nugget: float | None = omitted_if_none()
     hyperparameter_warning: str | None = omitted_if_none()
 

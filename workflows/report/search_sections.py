@@ -13,9 +13,10 @@ import pandas as pd
 from workflows.report import figures as fig
 from workflows.report.collect import ReportData, StepResult
 from workflows.report.document import Section, Text
+from workflows.report.result_views import front_facts, history, numbers, optimum_notes
 from workflows.report.sections import Log, ReportOptions, in_step, output_label, variable_label
 from workflows.report.tables import Table
-from workflows.steps.results.optimise import OptimiseResult, SearchHistory
+from workflows.steps.results.optimise import OptimiseResult
 from workflows.steps.results.pareto import ParetoResult
 from workflows.steps.results.pareto_model import ParetoModelResult
 from workflows.steps.results.select import SelectResult
@@ -37,11 +38,6 @@ def change_pct(value: float, baseline: float) -> float:
 def _rms(values) -> float:
     vals = [v for v in values if math.isfinite(v)]
     return math.sqrt(sum(v * v for v in vals) / len(vals)) if vals else math.nan
-
-
-def _numbers(values: Mapping[str, float | None] | None) -> dict[str, float]:
-    """The defined values of a per-output mapping of a result (None: undefined, e.g. Eq. 7.3 at 0)."""
-    return {k: float(v) for k, v in (values or {}).items() if v is not None}
 
 
 def unreadable(st: StepResult) -> Text | None:
@@ -156,45 +152,13 @@ def _optimum_values(data: ReportData, st: StepResult) -> dict:
     if run is not None:
         sim = {**run.outputs, **sim}
     pred = dict(r.predicted)
-    err = _numbers(r.rsm_error_pct) or {
+    err = numbers(r.rsm_error_pct) or {
         k: rel_error_pct(pred[k], sim[k]) for k in pred if k in sim and math.isfinite(sim[k])}
     base = data.baseline.outputs if data.baseline else {}
-    trade = _numbers(r.tradeoff_vs_baseline_pct) or {
+    trade = numbers(r.tradeoff_vs_baseline_pct) or {
         k: change_pct(sim[k], base[k]) for k in sim if k in base and math.isfinite(base[k])}
     design = dict(r.design or (run.design if run else {}))
     return {"sim": sim, "pred": pred, "err": err, "trade": trade, "design": design}
-
-
-def history(h: SearchHistory) -> dict[str, list[tuple[float, float]]]:
-    """Convergence histories for the figure: ``{"SAE": [(generation, best)], "SLSQP": [(iteration,
-    objective)]}``; SAE restarts (``run`` > 0) get their own series ``SAE run N``."""
-    out: dict[str, list[tuple[float, float]]] = {}
-    runs = sorted({row.run for row in h.sae})
-    for run in runs:
-        label = "SAE" if len(runs) == 1 else f"SAE run {run}"
-        out[label] = [(float(row.generation), float(row.best)) for row in h.sae if row.run == run]
-    out["SLSQP"] = [(float(row.iteration), float(row.objective)) for row in h.sqp]
-    return {k: v for k, v in out.items() if v}
-
-
-def _optimum_notes(r: OptimiseResult) -> list[str]:
-    s = r.search
-    notes = ["constraints: " + ", ".join(r.constraints)] if r.constraints else []
-    sae = "converged" if s.sae_converged else "not converged"
-    notes.append(f"SAE {s.sae_generations} generations ({sae}), SLSQP {s.sqp_iterations} iterations")
-    refine = r.refinement
-    if refine is not None:
-        strategy = (refine.strategy or "global").replace("_", " ")
-        start = refine.trust_region_start
-        notes.append(f"refinement ({strategy}"
-                     + (", started from the best design of the training data"
-                        if start is not None and start.source == "training data" else "")
-                     + f"): {refine.extra_simulations} extra simulations, "
-                     f"{'converged' if refine.converged else 'not converged'} to "
-                     f"{refine.max_error_pct} % for every output")
-    if r.status != "ok":
-        notes.append(f"the simulated optimum is {r.status}")
-    return notes
 
 
 def optima_section(data: ReportData, log: Log) -> Section | None:
@@ -211,7 +175,7 @@ def optima_section(data: ReportData, log: Log) -> Section | None:
                        f"optimum then simulated directly. Objectives: {objs}. Reported optima are the "
                        f"simulated values."))
     for st in steps:
-        notes = _optimum_notes(st.result)
+        notes = optimum_notes(st.result)
         if notes:
             blocks.append(Text(f"{st.name}: " + "; ".join(notes) + "."))
         objective = st.result.objective
@@ -281,45 +245,6 @@ def _selection_model(st: StepResult) -> str | None:
     return st.result.pareto_model if isinstance(st.result, SelectResult) else None
 
 
-def _front_facts(r: ParetoResult) -> list[str]:
-    """What the text says of a front: its size and method, subproblems, refinement, local optima found
-    by earlier searches, kept points and the indicators."""
-    method = "NSGA-II" if r.method == "nsga2" else "NBI"
-    facts = [f"{len(r.points)} Pareto points of {', '.join(r.objectives)} on the response surfaces "
-             f"({method})",
-             f"{r.subproblems} subproblems", f"{r.dominated_filtered} dominated points filtered",
-             f"{len(r.infeasible_subproblems)} infeasible subproblems"]
-    if r.spacing_cv is not None:
-        facts.append(f"spacing coefficient of variation {r.spacing_cv:.3f}")
-    refine = r.refinement
-    if refine is not None and refine.rounds:
-        last = refine.rounds[-1]
-        worst, rms_err = last.max_error_pct, last.rms_error_pct
-        state = "converged" if refine.converged else "not converged"
-        facts.append(
-            f"refined in {len(refine.rounds)} rounds with {refine.extra_simulations} "
-            f"extra simulations, {state} to {refine.max_error_pct} %"
-            + (f" (last round: largest RSM error {worst:.2f} %, RMS {rms_err:.2f} %)"
-               if worst is not None else ""))
-    for note in r.better_than_optima:
-        facts.append(f"simulated front point {note.point} has {note.objective} "
-                     f"{note.front_value:.4g}, better than the optimum of {note.optimum_step} "
-                     f"({note.optimum_value:.4g}"
-                     + (f", by {note.better_pct:.1f} %" if note.better_pct is not None else "")
-                     + "): that search found a local optimum")
-    facts.append(f"{r.kept_points} points kept (not dominated by a simulation, within the "
-                 "refinement threshold)")
-    ind = r.indicators
-    if ind is not None:
-        gd_, igd_ = ind.gd_simulated_to_predicted, ind.igd_simulated_to_predicted
-        text = (f"hypervolume (normalised, reference 1.1) {ind.hypervolume_simulated:.4f} "
-                f"simulated vs {ind.hypervolume_predicted:.4f} predicted")
-        if gd_ is not None and igd_ is not None:
-            text += f", GD {gd_:.4f} and IGD {igd_:.4f} of the simulated points to the predicted front"
-        facts.append(text)
-    return facts
-
-
 def pareto_section(data: ReportData, log: Log) -> Section | None:
     steps = data.steps_of("pareto")
     if not steps:
@@ -334,7 +259,7 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
         if len(objs) < 2 or not points:
             blocks.append(Text(f"Step {st.name}: no Pareto points in its summary."))
             continue
-        blocks.append(Text(f"Step {st.name}: " + "; ".join(_front_facts(r)) + "."))
+        blocks.append(Text(f"Step {st.name}: " + "; ".join(front_facts(r)) + "."))
         a, b = objs[:2]
         predicted = [{**p.predicted, **p.predicted_objectives} for p in points]
         pred = np.array([[q.get(a, math.nan), q.get(b, math.nan)] for q in predicted])
@@ -378,8 +303,8 @@ def _selection_blocks(data: ReportData, sel: StepResult) -> list:
     run = data.runs.get(sel.name)
     sim = {**(run.outputs if run else {}), **(r.simulated or {})}
     base = data.baseline.outputs if data.baseline else {}
-    change = _numbers(r.change_vs_baseline_pct) or {k: change_pct(sim[k], base[k]) for k in sim if k in base}
-    err = _numbers(r.pareto_model_error_pct)
+    change = numbers(r.change_vs_baseline_pct) or {k: change_pct(sim[k], base[k]) for k in sim if k in base}
+    err = numbers(r.pareto_model_error_pct)
     if not err and r.predicted:
         err = {k: rel_error_pct(r.predicted[k], sim[k]) for k in r.predicted if k in sim}
     outs = [o.name for o in data.study.outputs if o.name in sim] or sorted(sim)

@@ -12,9 +12,14 @@ designs, which one matrix product gives for a whole chunk:
 - RBF (scipy ``RBFInterpolator``, no neighbours): y = sum_i c_i phi(eps |x - x_i|) + p(x) a.
 
 |a - b|^2 = |a|^2 + |b|^2 - 2 a.b gives the squared distances by BLAS. Each fast predictor is checked
-against the surface's own ``predict`` on a sample of points when it is built (relative agreement
-1e-8 of the output's spread); a surface of another kind, or one that does not agree, is evaluated by
-its own ``predict`` in chunks (:attr:`BatchPredictor.slow` names those).
+against the surface's own ``predict`` on a sample of points when it is built: agreement to 1e-8 of the
+output's spread, or, for an ill-conditioned surface (e.g. KPLS with correlation lengths far beyond the
+box: weights gamma ~ 1e14 that cancel), to twice the spread of the surface's own ``predict`` between
+point-by-point and batch evaluation of the same points (its round-off: SMT's mean of the police fuel
+surface differs by 0.45 kg between the two, the fast mean from the batch by 0.055 kg), never beyond
+1e-3 of the spread (:func:`agrees`). A surface of another kind, or one that does not agree, is evaluated
+by its own ``predict`` in chunks (:attr:`BatchPredictor.slow` names those; :attr:`BatchPredictor.round_off`
+the surfaces accepted at their round-off, with the two figures).
 """
 
 from __future__ import annotations
@@ -31,6 +36,7 @@ from surrogates.scaling import to_unit
 CHUNK = 8192
 _CHECK_POINTS = 64
 _TOLERANCE = 1e-8
+_ROUND_OFF_CAP = 1e-3
 
 
 def _sq_distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -107,6 +113,21 @@ def rbf_mean(surface: RBFSurface) -> Callable[[np.ndarray], np.ndarray] | None:
     return predict
 
 
+def agrees(deviation: float, own_spread: float, scale: float) -> bool:
+    """Whether a fast mean whose largest deviation from the surface's ``predict`` is ``deviation``
+    reproduces it: within 1e-8 of the output's ``scale``, or within twice the surface's own round-off
+    ``own_spread`` (point-by-point against batch ``predict``), and never beyond 1e-3 of ``scale``."""
+    if deviation <= _TOLERANCE * scale:
+        return True
+    return deviation <= 2.0 * own_spread and deviation <= _ROUND_OFF_CAP * scale
+
+
+def _own_spread(surface, probe: np.ndarray, batch: np.ndarray) -> float:
+    """Largest difference of the surface's ``predict`` point by point against in one batch."""
+    single = np.array([float(np.ravel(surface.predict(probe[i : i + 1]))[0]) for i in range(len(probe))])
+    return float(np.max(np.abs(single - batch)))
+
+
 def _fast(surface) -> Callable[[np.ndarray], np.ndarray] | None:
     if isinstance(surface, KrigingSurface):
         return kriging_mean(surface)
@@ -127,6 +148,7 @@ class BatchPredictor:
     seed: int = 0
     jobs: int = 1  # threads over outputs (numpy releases the GIL in the kernel work)
     slow: tuple[str, ...] = field(init=False, default=())
+    round_off: dict[str, tuple[float, float]] = field(init=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         rng = np.random.default_rng(self.seed)
@@ -138,8 +160,12 @@ class BatchPredictor:
             if fast is not None:
                 exact = np.asarray(surface.predict(probe), dtype=float).ravel()
                 scale = max(float(np.ptp(exact)), float(np.abs(exact).max()), 1e-300)
-                if np.max(np.abs(fast(probe) - exact)) <= _TOLERANCE * scale:
+                deviation = float(np.max(np.abs(fast(probe) - exact)))
+                own = 0.0 if deviation <= _TOLERANCE * scale else _own_spread(surface, probe, exact)
+                if agrees(deviation, own, scale):
                     self._predict[name] = fast
+                    if own:
+                        self.round_off[name] = (deviation, own)
                     continue
             slow.append(name)
             self._predict[name] = lambda X, s=surface: np.asarray(s.predict(X), dtype=float).ravel()

@@ -47,6 +47,9 @@ def run_sobol(ctx: StepContext, step: Step, o: SensitivityOptions) -> tuple[Sobo
         predict = BatchPredictor(surfaces, space.lower, space.upper, jobs=jobs)
         if predict.slow:
             ctx.log(f"{name}: surfaces of {', '.join(predict.slow)} evaluated by their own predict (slower)")
+        for out, (dev, own) in predict.round_off.items():
+            ctx.log(f"{name}: fast mean of {out} within its own round-off ({dev:.3g} against {own:.3g}: "
+                    "ill-conditioned surface)")
         result = sobol_indices(lambda X: predict(X, outputs), space.names, space.lower, space.upper,
                                outputs=outputs, n_base=o.samples, seed=o.seed, num_resamples=o.resamples,
                                conf_level=o.conf_level, jobs=jobs)

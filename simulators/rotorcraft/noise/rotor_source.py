@@ -96,6 +96,7 @@ _MODEL_FILES = ("rotorcraft/aircraft.py", "rotorcraft/airframe.py",
                 "rotorcraft/rotor/level1/inflow.py", "rotorcraft/rotor/level1/tail_rotor.py",
                 "rotorcraft/rotor/level1/trim.py",
                 "rotorcraft/noise/rotor_source.py", "rotorcraft/noise/hemisphere.py",
+                "rotorcraft/noise/source_inputs.py",
                 "rotorcraft/noise/bands.py")
 
 
@@ -109,7 +110,11 @@ def model_fingerprint() -> str:
 
 
 def source_database(aircraft, options) -> HemisphereDatabase:
-    """The hemisphere database of ``aircraft`` on the grid of ``options`` (SourceOptions), cached."""
+    """The hemisphere database of ``aircraft`` on the grid of ``options`` (SourceOptions), cached under
+    what it depends on (:func:`simulators.rotorcraft.noise.source_inputs.source_aircraft`)."""
+    from simulators.rotorcraft.noise.source_inputs import source_aircraft
+
+    aircraft = source_aircraft(aircraft)
     definition = {
         "version": SOURCE_MODEL_VERSION,
         "model": model_fingerprint(),

@@ -8,7 +8,10 @@ prediction cost, which is what is timed, does not depend on them, and a COBYLA s
 minutes. Timed: the Saltelli sample (N = 8192: 131 072 points), the surface predictions and SALib's
 analysis with 100 bootstrap resamples for all eight outputs, i.e. what ``method: sobol`` does.
 
-Run: /work/venv/bin/python benchmarks/sensitivity_speed.py [--samples N]
+With ``--surfaces results/police/artifacts/rsm/surfaces`` the police study's own fitted surfaces (the
+600-sample ``rsm`` step of a finished police run) are timed instead, on the study's 14-variable box.
+
+Run: /work/venv/bin/python benchmarks/sensitivity_speed.py [--samples N] [--surfaces STEM]
 """
 
 from __future__ import annotations
@@ -35,11 +38,7 @@ def stand_in(X: np.ndarray, k: int) -> np.ndarray:
     return 100.0 + 8.0 * (w * u**2).sum(1) + 3.0 * np.sin(3.0 * u[:, k % D]) + 2.0 * u[:, 0] * u[:, 1 + k % 5]
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--samples", type=int, default=8192, help="Saltelli N (power of 2)")
-    parser.add_argument("--jobs", type=int, default=2, help="threads over outputs (default 2)")
-    args = parser.parse_args()
+def stand_in_surfaces():
     rng = np.random.default_rng(0)
     lower, upper = np.zeros(D), np.ones(D)
     X = rng.random((600, D))
@@ -49,17 +48,38 @@ def main() -> None:
     t = time.perf_counter()
     surfaces = SurfaceSet(methods=METHODS, options=options, lower=lower, upper=upper).fit(X, Y)
     print(f"fit of 8 surfaces on 600 x 14 (fixed Kriging hyper-parameters): {time.perf_counter() - t:.1f} s")
+    return surfaces, lower, upper
+
+
+def police_surfaces(stem: str):
+    from surrogates import persistence
+
+    t = time.perf_counter()
+    surfaces = persistence.load(stem)
+    first = next(iter(surfaces.surfaces_.values()))
+    print(f"loaded (refitted) {len(surfaces.surfaces_)} surfaces of {stem}: {time.perf_counter() - t:.1f} s")
+    return surfaces, np.asarray(first.lower_, float), np.asarray(first.upper_, float)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--samples", type=int, default=8192, help="Saltelli N (power of 2)")
+    parser.add_argument("--jobs", type=int, default=2, help="threads over outputs (default 2)")
+    parser.add_argument("--surfaces", default=None, help="a saved surface set (artifacts/<step>/surfaces)")
+    args = parser.parse_args()
+    surfaces, lower, upper = police_surfaces(args.surfaces) if args.surfaces else stand_in_surfaces()
+    outputs = tuple(n for n in surfaces.surfaces_ if n != "feasible")
     names = tuple(f"x{i}" for i in range(1, D + 1))
     t, cpu = time.perf_counter(), time.process_time()
     predict = BatchPredictor(surfaces, lower, upper, jobs=args.jobs)
-    res = sobol_indices(predict, names, lower, upper, outputs=tuple(METHODS), n_base=args.samples,
-                        jobs=args.jobs)
+    res = sobol_indices(predict, names, lower, upper, outputs=outputs, n_base=args.samples, jobs=args.jobs)
     elapsed, cpu = time.perf_counter() - t, time.process_time() - cpu
-    print(f"Sobol' S1/ST with bootstrap, 8 outputs, 14 variables, {res.n_evaluations} surface evaluations "
-          f"each: {elapsed:.1f} s wall, {cpu:.1f} s CPU of this process (target <= 20 s)")
+    print(f"Sobol' S1/ST with bootstrap, {len(outputs)} outputs, 14 variables, {res.n_evaluations} surface "
+          f"evaluations each: {elapsed:.1f} s wall, {cpu:.1f} s CPU of this process (target <= 20 s)")
     t = time.perf_counter()
     predict(np.random.default_rng(1).random((res.n_evaluations, D)))
-    print(f"  of which surface predictions (fast means; slow: {list(predict.slow)}): "
+    print(f"  of which surface predictions (fast means; slow: {list(predict.slow)}; at round-off: "
+          f"{list(predict.round_off)}): "
           f"{time.perf_counter() - t:.1f} s")
     t = time.perf_counter()
     surfaces.predict(np.random.default_rng(1).random((4096, D)))

@@ -31,7 +31,7 @@ import numpy as np
 import yaml
 
 from simulators.adapter import Adapter, Evaluation, Port
-from simulators.data_file import load_yaml_mapping, validate
+from simulators.data_file import validate
 from simulators.errors import InputError
 from simulators.rotorcraft.aircraft import load_aircraft
 from simulators.rotorcraft.engine import load_engine
@@ -47,6 +47,7 @@ from simulators.rotorcraft.mission.mission_file import (
     read_mission_yaml,
 )
 from simulators.rotorcraft.mission.quantities import UNITS, key_for
+from simulators.rotorcraft.mission_parameters import DataFileParameters
 from simulators.rotorcraft.noise.settings import load_noise_settings, parse_noise_settings
 from simulators.rotorcraft.performance import PowerModel, require_mission_rotor
 from simulators.rotorcraft.schema.mission import MissionAdapterConfig, Numerics
@@ -82,7 +83,7 @@ def _file_digest(path: Path) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-class MissionAdapter(Adapter):
+class MissionAdapter(DataFileParameters, Adapter):
     """Rotorcraft mission simulation: flight path (WGS84), trim, engine, emissions, fuel/AUM iteration and,
     with noise settings, ground noise over populated areas (thesis chapters 6 and 7)."""
 
@@ -245,62 +246,6 @@ class MissionAdapter(Adapter):
         parse_mission(apply_overrides(raw, dict(inputs), file=mission_file), file=mission_file,
                       document=getattr(self, "_mission_document", None))
 
-    # ------------------------------------------------------------------------------ data-file parameters
-    def _data_files(self) -> dict[str, Path]:
-        return {"aircraft": self._path("aircraft"), "engine": self._engine_path(self._load_aircraft())}
-
-    def parameters(self) -> dict[str, Port]:
-        """Numeric keys of the aircraft and engine files, ``aircraft:<path>`` / ``engine:<path>``
-        (:mod:`simulators.data_parameters`), overridable per evaluation (uncertainty studies)."""
-        from simulators.data_parameters import parameter_ports
-
-        files = self._data_files()
-        return parameter_ports({k: load_yaml_mapping(p, f"{k} file").data for k, p in files.items()})
-
-    def _with_parameters(self, inputs: Mapping[str, float]):
-        """(mission inputs, aircraft, power model, powerplant) for an evaluation's inputs: the set-up
-        model, or one rebuilt from the data files with the inputs' ``aircraft:`` / ``engine:`` values
-        (kept for later evaluations with the same values; solved directly, without decks)."""
-        import tempfile
-
-        from simulators.data_parameters import overridden, split_inputs
-        from simulators.rotorcraft.engine import Powerplant, load_engine
-
-        design, overrides = split_inputs(inputs)
-        if not overrides:
-            return design, self._aircraft, self._power_model, self._powerplant
-        token = json.dumps(overrides, sort_keys=True)
-        models = self.__dict__.setdefault("_parameter_models", {})
-        if token not in models:
-            files = self._data_files()
-            unknown = sorted(set(overrides) - set(files))
-            if unknown:
-                raise KeyError(f"no data file {unknown[0]!r} (aircraft, engine)")
-            raws = {k: overridden(load_yaml_mapping(p, f"{k} file").data, overrides.get(k, {}))
-                    for k, p in files.items()}
-            with tempfile.TemporaryDirectory(prefix="rotorstudy-parameters-") as tmp:
-                engine_file = Path(tmp) / files["engine"].name
-                engine_file.write_text(yaml.safe_dump(raws["engine"]))
-                raws["aircraft"]["powerplant"]["engine_file"] = str(engine_file)
-                aircraft_file = Path(tmp) / files["aircraft"].name
-                aircraft_file.write_text(yaml.safe_dump(raws["aircraft"]))
-                aircraft = self._load_aircraft_from(aircraft_file)
-                engine = load_engine(engine_file)
-            # direct solution, no decks: a parameter set serves a few designs, and building a deck for each
-            # set would cost minutes (the decks of the file's model are unchanged)
-            decks = False
-            while len(models) >= 4:  # a few parameter sets at a time: a sample row's designs come together
-                models.pop(next(iter(models)))
-            models[token] = (aircraft, PowerModel(aircraft, decks=decks),
-                             Powerplant(engine, aircraft.n_engines, decks=decks))
-        return (design, *models[token])
-
-    @staticmethod
-    def _load_aircraft_from(path: Path):
-        from simulators.rotorcraft.aircraft import load_aircraft
-
-        return load_aircraft(path)
-
     # ------------------------------------------------------------------------------ evaluation
     def simulate(self, design: Mapping[str, float]):
         """(mission, flight path, performance, noise result or None) of one design; raises
@@ -308,6 +253,7 @@ class MissionAdapter(Adapter):
         if not getattr(self, "_ready", False):
             self.setup()
         numerics = self._numerics()
+        inputs = design
         design, aircraft, power_model, powerplant = self._with_parameters(design)  # data-file parameters
         raw = apply_overrides(self._raw_mission, dict(design), file=self._mission_file)
         mission = parse_mission(raw, file=self._mission_file)
@@ -322,7 +268,8 @@ class MissionAdapter(Adapter):
             trajectory = {k: s[k] for k in ("time_s", "lat_deg", "lon_deg", "height_m", "airspeed_m_s",
                                             "heading_rad", "flight_path_angle_rad", "pitch_rad", "roll_rad",
                                             "main_rotor_thrust_N", "tpp_aoa_rad", "advance_ratio", "mass_kg")}
-            noise = mission_noise(aircraft, trajectory, self._noise_settings)
+            noise = mission_noise(aircraft, trajectory, self._noise_settings,
+                                  database=self._noise_database(inputs))
         return mission, path, perf, noise
 
     def evaluate(self, design: Mapping[str, float]) -> Evaluation:

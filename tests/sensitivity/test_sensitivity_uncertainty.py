@@ -103,9 +103,10 @@ def test_latin_hypercube_has_one_point_per_stratum():
               UncertainParameter("b", "f:b", "normal", {"mean": 1.0, "std": 0.5}))
     s = latin_hypercube(params, 50, seed=7)
     assert sorted(np.floor(50 * (s[:, 0] - 2.0) / 2.0).astype(int)) == list(range(50))
-    from scipy.stats import norm
+    from scipy.stats import truncnorm
 
-    assert sorted(np.floor(50 * norm.cdf(s[:, 1], 1.0, 0.5)).astype(int)) == list(range(50))
+    # the normal distribution is truncated at mean +- 3 std (workflows/sensitivity/uncertain.py)
+    assert sorted(np.floor(50 * truncnorm.cdf(s[:, 1], -3, 3, 1.0, 0.5)).astype(int)) == list(range(50))
 
 
 @pytest.mark.parametrize("spec, key", [

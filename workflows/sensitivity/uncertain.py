@@ -14,6 +14,12 @@ A parameter must be one the adapter exposes (``adapter.parameters()``: the numer
 files, :mod:`simulators.data_parameters`), as a design variable must drive one of its inputs. Values are
 in the file's own units. The sample is a Latin hypercube in probability (McKay, Beckman & Conover,
 Technometrics 21, 1979) mapped through each distribution's inverse CDF (scipy.stats).
+
+Support: a normal distribution is truncated at mean +- :data:`NORMAL_TRUNCATION_STD` std (scipy's
+``truncnorm``; 99.73 % of the untruncated mass), so every distribution has a bounded support, and both
+ends of it must be values the data file's own loader accepts (``adapter.check_parameters``, e.g. the
+aircraft schema's 0.8-1.0 for the transmission efficiency): checked when the study is loaded, one line
+naming ``uncertain.<name>.<key>`` and exit 2, instead of failed evaluations later.
 """
 
 from __future__ import annotations
@@ -28,6 +34,8 @@ from simulators.errors import InputError
 
 DISTRIBUTIONS = {"uniform": ("lower", "upper"), "normal": ("mean", "std"),
                  "triangular": ("lower", "mode", "upper")}
+#: a normal distribution is truncated at mean +- this many standard deviations
+NORMAL_TRUNCATION_STD = 3.0
 
 
 @dataclass(frozen=True)
@@ -47,9 +55,18 @@ class UncertainParameter:
         if self.distribution == "uniform":
             return stats.uniform(loc=v["lower"], scale=v["upper"] - v["lower"]).ppf(p)
         if self.distribution == "normal":
-            return stats.norm(loc=v["mean"], scale=v["std"]).ppf(p)
+            k = NORMAL_TRUNCATION_STD
+            return stats.truncnorm(-k, k, loc=v["mean"], scale=v["std"]).ppf(p)
         width = v["upper"] - v["lower"]
         return stats.triang(c=(v["mode"] - v["lower"]) / width, loc=v["lower"], scale=width).ppf(p)
+
+    def support(self) -> tuple[float, float]:
+        """Smallest and largest value the distribution draws (a normal one truncated)."""
+        v = self.values
+        if self.distribution == "normal":
+            half = NORMAL_TRUNCATION_STD * v["std"]
+            return (v["mean"] - half, v["mean"] + half)
+        return (v["lower"], v["upper"])
 
     def as_dict(self) -> dict[str, Any]:
         return {"name": self.name, "parameter": self.parameter, "distribution": self.distribution,
@@ -110,6 +127,29 @@ def parse_parameter(name: str, raw: Any, file: Any, parameters: Mapping[str, Any
     return UncertainParameter(name, target, kind, values)
 
 
+def check_support(param: UncertainParameter, file: Any, adapter: Any) -> None:
+    """Both ends of the parameter's support are accepted by the data file's loader (adapters that can
+    tell: ``check_parameters({parameter: value})`` raising the loader's :class:`InputError`)."""
+    check = getattr(adapter, "check_parameters", None)
+    if check is None:
+        return
+    low, high = param.support()
+    names = ("mean", "std") if param.distribution == "normal" else ("lower", "upper")
+    for value, key in ((low, names[0]), (high, names[1])):
+        try:
+            check({param.parameter: value})
+        except InputError as exc:
+            if param.distribution == "normal":
+                try:
+                    check({param.parameter: param.values["mean"]})
+                    key = "std"
+                except InputError:
+                    key = "mean"
+            rule = " (normal: mean +- 3 std)" if param.distribution == "normal" else ""
+            raise InputError(file, f"uncertain.{param.name}.{key}", f"a support{rule} within the range "
+                             f"its loader accepts ({exc.key}: {exc.expected})", got=value) from None
+
+
 def parse_uncertain(raw: Any, file: Any, adapter: Any) -> tuple[UncertainParameter, ...]:
     """The study's ``uncertain:`` section (``()`` when absent)."""
     if raw is None:
@@ -121,6 +161,8 @@ def parse_uncertain(raw: Any, file: Any, adapter: Any) -> tuple[UncertainParamet
         if not isinstance(n, str):  # YAML 1.1 reads off / no / yes as booleans
             raise InputError(file, f"uncertain.{n}", "a parameter name (text; quote yes, no, on, off)", got=n)
     out = tuple(parse_parameter(str(n), spec, file, parameters) for n, spec in raw.items())
+    for p in out:
+        check_support(p, file, adapter)
     seen = [p.parameter for p in out]
     if len(set(seen)) != len(seen):
         raise InputError(file, "uncertain", "each data-file parameter once", got=seen)

@@ -151,6 +151,9 @@ class Numerics(Schema):
     dynamic_time_step_s: real(0.05, 60.0) = 1.0
     geodesy: Literal[tuple(GEODESY_MODELS)] = "wgs84"  # type: ignore[valid-type]
     decks: Annotated[bool, Field(strict=True)] = True
+    #: relative node spacing of the noise-source databases of changed aircraft-file parameters (0: build
+    #: the database at each parameter set; simulators/rotorcraft/noise/parameter_source.py)
+    source_parameter_step: real(0.0, 0.5) = 0.2
 
 
 class MissionAdapterConfig(Schema):

@@ -1,0 +1,99 @@
+# Police study with sensitivity and uncertainty steps (issue 17; docs/sensitivity.md "Police figures").
+# The same study as studies/police.yaml (same name, adapter, variables, outputs and the same pipeline
+# steps), so it shares that study's campaign and artifacts in results/police: run `study run
+# studies/police.yaml` first, then `study run studies/police-robustness.yaml` adds only the steps
+# below the police pipeline (Sobol' indices on the 600-sample surfaces `rsm`, uncertainty bands of the
+# three optima and the selection). Keep the part above `uncertain:` and the police steps identical to
+# studies/police.yaml (tests/sensitivity/test_sensitivity_police_companion.py checks it).
+name: police
+description: >
+  Bo105-like police mission (thesis chapter 7, Tables 7.3, 7.6): Myttinge -> two orbits over central
+  Stockholm -> Myttinge; 14 design variables; fuel, emissions (and ground noise) trade-offs.
+adapter:
+  name: rotorcraft-mission
+  config:
+    aircraft: aircraft/bo105.yaml
+    mission: missions/police.yaml
+    noise: noise/police.yaml         # populated area(s) for EPNL (documented in that file)
+    numerics: {time_step_s: 5, dynamic_time_step_s: 1, geodesy: wgs84, decks: true}
+variables:
+  climb1_alt_ft:
+    bounds: [1000, 2000]
+    baseline: 1500
+    units: ft
+    drives: [climb1.altitude_ft, cruise1.altitude_ft]
+    description: climb 1 / cruise 1 altitude AGL
+  cruise1_speed_kt:
+    bounds: [80, 140]
+    baseline: 120
+    units: kt
+    drives: [cruise1.airspeed_kt]
+    description: cruise 1 airspeed
+  loiter_speed_kt:
+    bounds: [40, 80]
+    baseline: 60
+    units: kt
+    drives: [descent1.airspeed_kt, loiter1.airspeed_kt, cruise2.airspeed_kt, loiter2.airspeed_kt]
+    description: descent 1 / loiter 1 / cruise 2 / loiter 2 airspeed
+  loiter_alt_ft:
+    bounds: [700, 1500]
+    baseline: 1000
+    units: ft
+    drives: [descent1.altitude_ft, loiter1.altitude_ft, cruise2.altitude_ft, loiter2.altitude_ft]
+    description: descent 1 / loiter 1 / cruise 2 / loiter 2 altitude AGL
+  climb2_alt_ft:
+    bounds: [1000, 2000]
+    baseline: 1500
+    units: ft
+    drives: [climb2.altitude_ft, cruise3.altitude_ft]
+    description: climb 2 / cruise 3 altitude AGL
+  cruise3_speed_kt:
+    bounds: [80, 140]
+    baseline: 120
+    units: kt
+    drives: [cruise3.airspeed_kt]
+    description: cruise 3 airspeed
+  c1_wp1_lat_deg: {bounds: [59.2620, 59.3420], baseline: 59.3020, units: deg, drives: ["cruise1.waypoints[0].lat_deg"]}
+  c1_wp2_lat_deg: {bounds: [59.2680, 59.3480], baseline: 59.3080, units: deg, drives: ["cruise1.waypoints[1].lat_deg"]}
+  c1_wp3_lat_deg: {bounds: [59.2740, 59.3540], baseline: 59.3140, units: deg, drives: ["cruise1.waypoints[2].lat_deg"]}
+  c1_wp4_lat_deg: {bounds: [59.2800, 59.3600], baseline: 59.3200, units: deg, drives: ["cruise1.waypoints[3].lat_deg"]}
+  c3_wp1_lat_deg: {bounds: [59.2900, 59.3700], baseline: 59.3300, units: deg, drives: ["cruise3.waypoints[0].lat_deg"]}
+  c3_wp2_lat_deg: {bounds: [59.2815, 59.3615], baseline: 59.3215, units: deg, drives: ["cruise3.waypoints[1].lat_deg"]}
+  c3_wp3_lat_deg: {bounds: [59.2730, 59.3530], baseline: 59.3130, units: deg, drives: ["cruise3.waypoints[2].lat_deg"]}
+  c3_wp4_lat_deg: {bounds: [59.2645, 59.3445], baseline: 59.3045, units: deg, drives: ["cruise3.waypoints[3].lat_deg"]}
+outputs:
+  fuel_kg: {units: kg, sense: minimise}
+  co2_kg: {units: kg, sense: minimise}
+  nox_kg: {units: kg, sense: minimise}
+  epnl_db: {units: dB, sense: minimise}
+  mission_time_s: {units: s}
+  range_km: {units: km}
+  max_power_kW: {units: kW}
+  fuel_iterations: {units: "-"}
+uncertain:
+  # Model parameters the police figures are most likely wrong in (docs/validation.md: our Bo105 fuel is
+  # about 22 % off the thesis'); values in the files' units.
+  drag_area:
+    parameter: "aircraft:fuselage.flat_plate_area_m2"   # file 1.2 m2, LEI trend for light helicopters
+    distribution: uniform
+    lower: 1.0
+    upper: 1.4
+  transmission:
+    parameter: "aircraft:powerplant.transmission_efficiency"   # file 0.97, LEI ch. 5: 0.95-0.98
+    distribution: triangular
+    lower: 0.95
+    mode: 0.97
+    upper: 0.98
+pipeline:
+  - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
+  - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
+  - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, tie_break: [epnl_db], refine: true}
+  - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, tie_break: [fuel_kg, epnl_db], refine: true}
+  - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, tie_break: [fuel_kg], refine: {budget: 60}}
+  - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {epnl_db: kriging}, hyperparameters_from: rsm}
+  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
+  - {name: front_model, step: pareto_model, pareto: front}
+  - {name: pick, step: select, pareto_model: front_model, accept_fuel_increase_pct: 3}
+  - {name: sobol, step: sensitivity, method: sobol, surrogate: rsm, outputs: [fuel_kg, epnl_db, nox_kg, mission_time_s]}
+  - {name: robust, step: uncertainty, designs: [baseline, fuel_opt, nox_opt, epnl_opt, pick], samples: 10, outputs: [fuel_kg, epnl_db, nox_kg, mission_time_s]}
+  - {name: report, step: report, contour: {output: fuel_kg, x: cruise1_speed_kt, y: loiter_speed_kt}}   # Fig. 7.4-style fuel surface

@@ -53,3 +53,30 @@ def test_linear_database_is_reproduced_and_only_relevant_parameters_interpolate(
     built.clear()
     db = interpolated_database(aircraft_at, file_values, {ETA: 0.95}, database, 0.1)
     assert built == [1.2] and db.source == "test"                      # no interpolation: no effect
+
+
+def test_a_node_outside_the_loaders_range_is_not_used(bo105):
+    """tip-loss factor 0.97 in the file, loader range [0.85, 1]: at 0.99 with s = 0.2 the upper node
+    0.97 x 1.2 = 1.164 is no aircraft the loader accepts, so the database is built at 0.99 itself."""
+    from simulators.errors import InputError
+
+    tip = "main_rotor.tip_loss_factor"
+    built = []
+
+    def aircraft_at(values):
+        value = values.get(tip, 0.97)
+        if not 0.85 <= value <= 1.0:
+            raise InputError("bo105.yaml", tip, "a number in [0.85, 1]", got=value)
+        fus = dataclasses.replace(bo105.fuselage, flat_plate_area_m2=value)  # the database reads it
+        return dataclasses.replace(bo105, fuselage=fus)
+
+    def database(aircraft):
+        built.append(round(aircraft.fuselage.flat_plate_area_m2, 12))
+        return _database(aircraft.fuselage.flat_plate_area_m2)
+
+    db = interpolated_database(aircraft_at, {tip: 0.97}, {tip: 0.99}, database, 0.2)
+    assert built == [0.99]
+    np.testing.assert_allclose(db.spl_db, 60.0 + 9.9, rtol=0, atol=1e-9)
+    built.clear()
+    interpolated_database(aircraft_at, {tip: 0.97}, {tip: 0.95}, database, 0.2)   # nodes 0.776, 0.97
+    assert built == [0.95]

@@ -11,7 +11,10 @@ is the linear (for several parameters, multilinear) interpolation of the band le
 slopes between the nodes that bracket p. A sample of any size over [1.0, 1.4] m^2 of a 1.2 m^2 file
 value then costs the five databases at 0.96 ... 1.44 m^2 with s = 0.1. The interpolation error, measured
 against databases built at the parameter, is in docs/sensitivity.md. ``step`` 0 (or a file value 0, or
-more than :data:`MAX_PARAMETERS` such parameters at once) builds the database at p itself.
+more than :data:`MAX_PARAMETERS` such parameters at once) builds the database at p itself, and so does
+a parameter one of whose bracketing nodes the data file's loader refuses (a node beyond the key's schema
+range, e.g. 1.164 for a tip-loss factor 0.97 at 0.99 with s = 0.2: the range is [0.85, 1]): that
+parameter is then not interpolated (exact, at the cost of one more database).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
+from simulators.errors import InputError
 from simulators.rotorcraft.noise.hemisphere import HemisphereDatabase
 from simulators.rotorcraft.noise.source_inputs import source_aircraft
 
@@ -43,6 +47,17 @@ def nodes(p0: float, p: float, step: float) -> tuple[tuple[float, float], ...]:
     return ((low, 1.0 - w), (p0 + (k + 1) * h, w))
 
 
+def _loadable_nodes(aircraft_at: Callable[[Mapping[str, float]], object], values: Mapping[str, float],
+                    key: str, axis: tuple[tuple[float, float], ...]) -> tuple[tuple[float, float], ...]:
+    """``axis`` if the loader accepts the aircraft at each of its nodes, else the value itself."""
+    for node, _ in axis:
+        try:
+            aircraft_at({**values, key: node})
+        except InputError:
+            return ((values[key], 1.0),)
+    return axis
+
+
 def interpolated_database(aircraft_at: Callable[[Mapping[str, float]], object],
                           file_values: Mapping[str, float], values: Mapping[str, float],
                           database: Callable[[object], HemisphereDatabase], step: float
@@ -55,7 +70,7 @@ def interpolated_database(aircraft_at: Callable[[Mapping[str, float]], object],
                 and source_aircraft(aircraft_at({**values, k: file_values[k]})).definition() != here]
     if not relevant or not step > 0 or len(relevant) > MAX_PARAMETERS:
         return database(aircraft_at(values))
-    axes = [nodes(file_values[k], values[k], step) for k in relevant]
+    axes = [_loadable_nodes(aircraft_at, values, k, nodes(file_values[k], values[k], step)) for k in relevant]
     total: dict[str, np.ndarray] = {}
     first = None
     for corner in itertools.product(*axes):

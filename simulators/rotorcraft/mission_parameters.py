@@ -7,8 +7,9 @@ A mixin of :class:`simulators.rotorcraft.mission_adapter.MissionAdapter` (it use
 
 from __future__ import annotations
 
+import contextlib
 import json
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -16,7 +17,24 @@ import yaml
 
 from simulators.adapter import Port
 from simulators.data_file import load_yaml_mapping
+from simulators.errors import InputError
 from simulators.rotorcraft.performance import PowerModel
+
+
+@contextlib.contextmanager
+def _named_as(tmp: str, files: Mapping[str, Path]) -> Iterator[None]:
+    """Re-raise a loader's :class:`InputError` about an overridden copy in the temporary folder ``tmp``
+    as one about the data file it copies (``files``: {file kind: path}; the copy's line numbers are not
+    the file's, so no line), the parameter values named: the temporary file is gone by then."""
+    try:
+        yield
+    except InputError as exc:
+        if exc.file is None or not exc.file.startswith(tmp):
+            raise
+        name = Path(exc.file).name
+        original = next((str(p) for p in files.values() if p.name == name), exc.file)
+        raise InputError(original, exc.key, f"{exc.expected} (with the parameter values)",
+                         got=exc.got) from None
 
 
 class DataFileParameters:
@@ -60,8 +78,9 @@ class DataFileParameters:
                 raws["aircraft"]["powerplant"]["engine_file"] = str(engine_file)
                 aircraft_file = Path(tmp) / files["aircraft"].name
                 aircraft_file.write_text(yaml.safe_dump(raws["aircraft"]))
-                aircraft = self._load_aircraft_from(aircraft_file)
-                engine = load_engine(engine_file)
+                with _named_as(tmp, files):
+                    aircraft = self._load_aircraft_from(aircraft_file)
+                    engine = load_engine(engine_file)
             # direct solution, no decks: a parameter set serves a few designs, and building a deck for each
             # set would cost minutes (the decks of the file's model are unchanged)
             decks = False
@@ -93,7 +112,8 @@ class DataFileParameters:
         with tempfile.TemporaryDirectory(prefix="rotorstudy-parameters-") as tmp:
             path = Path(tmp) / self._path("aircraft").name
             path.write_text(yaml.safe_dump(raw))
-            return self._load_aircraft_from(path)
+            with _named_as(tmp, {"aircraft": self._path("aircraft")}):
+                return self._load_aircraft_from(path)
 
     def _noise_database(self, inputs: Mapping[str, Any]):
         """Noise-source database of an evaluation that sets aircraft-file parameters, interpolated in them

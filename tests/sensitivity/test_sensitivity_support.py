@@ -58,3 +58,19 @@ def test_normal_is_truncated_at_three_std():
     ratio = np.sqrt(1.0 - 2.0 * b * stats.norm.pdf(b) / (2.0 * stats.norm.cdf(b) - 1.0))
     assert x.std() == pytest.approx(2.0 * ratio, rel=2e-3)
     assert x.mean() == pytest.approx(10.0, abs=2e-3)
+
+
+def test_a_parameter_value_the_loader_refuses_names_the_data_file_not_its_temporary_copy():
+    """The adapter rebuilds the aircraft from an overridden copy in a temporary folder; the loader's
+    error names the file the user wrote (bo105.yaml) and the key, not the copy (gone by then)."""
+    from simulators.errors import InputError
+    from simulators.rotorcraft.mission_adapter import MissionAdapter
+
+    adapter = MissionAdapter({"aircraft": "aircraft/bo105.yaml", "mission": "missions/police.yaml"},
+                             base_dir=STUDIES, source="test")
+    adapter.check()
+    with pytest.raises(InputError) as caught:
+        adapter._aircraft_with({"main_rotor.tip_loss_factor": 1.164})      # schema range [0.85, 1]
+    assert caught.value.file == str(STUDIES / "aircraft" / "bo105.yaml")
+    assert caught.value.key == "main_rotor.tip_loss_factor" and caught.value.got == 1.164
+    assert "rotorstudy-parameters" not in str(caught.value)

@@ -75,7 +75,7 @@ def test_a_node_outside_the_loaders_range_is_not_used(bo105):
         return _database(aircraft.fuselage.flat_plate_area_m2)
 
     db = interpolated_database(aircraft_at, {tip: 0.97}, {tip: 0.99}, database, 0.2)
-    assert built == [0.99]
+    assert built == [0.99] and db.source == "test"                      # built, not interpolated
     np.testing.assert_allclose(db.spl_db, 60.0 + 9.9, rtol=0, atol=1e-9)
     built.clear()
     interpolated_database(aircraft_at, {tip: 0.97}, {tip: 0.95}, database, 0.2)   # nodes 0.776, 0.97

@@ -71,6 +71,9 @@ def interpolated_database(aircraft_at: Callable[[Mapping[str, float]], object],
     if not relevant or not step > 0 or len(relevant) > MAX_PARAMETERS:
         return database(aircraft_at(values))
     axes = [_loadable_nodes(aircraft_at, values, k, nodes(file_values[k], values[k], step)) for k in relevant]
+    blended = [k for k, axis in zip(relevant, axes, strict=True) if len(axis) > 1]
+    if not blended:
+        return database(aircraft_at(values))
     total: dict[str, np.ndarray] = {}
     first = None
     for corner in itertools.product(*axes):
@@ -81,5 +84,5 @@ def interpolated_database(aircraft_at: Callable[[Mapping[str, float]], object],
         for key in _BLENDED:
             total[key] = total.get(key, 0.0) + weight * np.asarray(arrays[key], dtype=float)
     arrays = {**first.to_arrays(), **total,
-              "source": np.array(f"{first.source} (interpolated in {', '.join(relevant)})")}
+              "source": np.array(f"{first.source} (interpolated in {', '.join(blended)})")}
     return HemisphereDatabase.from_arrays(arrays)

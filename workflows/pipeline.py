@@ -25,6 +25,7 @@ from simulators.errors import InputError
 from workflows.campaign import Campaign, adapter_identity, evaluation_keys
 from workflows.design_space import DesignSpace
 from workflows.evaluator import AdapterRecipe, Evaluator, Outcome, Progress, interrupted, sigint_guard
+from workflows.step_timing import last_computed
 from workflows.steps import step_class
 from workflows.steps.artifacts import ArtifactStore
 from workflows.steps.base import Record, Step
@@ -137,6 +138,8 @@ class Context:
         unique = list(dict.fromkeys(k for k, _, _ in items))
         inputs_of = {k: inputs for k, _, inputs in items}
         simulated = self._run(unique, inputs_of, step)
+        self.artifacts.work.simulated += len(simulated)
+        self.artifacts.work.from_store += len(unique) - len(simulated)
         return self.campaign.results(items, cached={k for k in unique if k not in simulated})
 
     def _todo(self, keys: Sequence[str]) -> list[str]:
@@ -359,10 +362,12 @@ def run_pipeline(
                     got=spec.kind,
                 )
             ctx.log(f"step {spec.name} ({spec.kind})")
-            t0 = time.perf_counter()
+            t0, work = time.perf_counter(), ctx.artifacts.work.copy()
             entry = dict(cls(spec.name, spec.options).run(ctx))
             entry.setdefault("kind", spec.kind)
             entry.setdefault("wall_time_s", round(time.perf_counter() - t0, 3))
+            entry["last_computed"] = last_computed(summary["steps"].get(spec.name), entry["wall_time_s"],
+                                                   ctx.artifacts.work - work, _now())
             summary["steps"][spec.name] = entry
             ctx.summary[spec.name] = entry
             summary["campaign"] = ctx.campaign.counts(identity=ctx.identity)

@@ -41,7 +41,9 @@ window.addEventListener("load", function () {
   out.id = "__check";
   out.textContent = JSON.stringify({images: images.length, undecoded: bad.length, errors: window.__errors,
     title: document.title, sections: document.querySelectorAll("section").length,
-    elements: document.getElementsByTagName("*").length,
+    // elements the page's markup made (the explorer's script draws inside its [data-live] boxes)
+    elements: Array.from(document.getElementsByTagName("*")).filter(function (e) {
+      return !(e.parentElement && e.parentElement.closest("[data-live]")); }).length,
     width: document.documentElement.scrollWidth});
   document.body.appendChild(out);
 });
@@ -107,7 +109,8 @@ def test_report_opens_in_chromium_with_all_images_and_no_errors(built, tmp_path)
     assert result["title"] == built.doc.title
     assert result["width"] <= 1280                                # no horizontal overflow at desktop width
     # The browser's HTML5 parser built exactly the elements the page writes (a mis-nested or unclosed
-    # tag makes it add or move elements): the start tags, plus the check script.
+    # tag makes it add or move elements): the start tags, plus the check script (what the explorer's
+    # script draws inside its [data-live] boxes is not counted).
     assert result["elements"] == _start_tags(html.read_text(encoding="utf-8")) + 1
 
 

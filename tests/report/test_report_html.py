@@ -12,7 +12,7 @@ VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "met
 # The HTML5 elements the report may use (WHATWG HTML, section 4); anything else is a defect.
 HTML5 = VOID | {"html", "head", "title", "style", "body", "header", "nav", "main", "section", "footer",
                 "h1", "h2", "h3", "p", "a", "div", "figure", "figcaption", "table", "thead", "tbody", "tr",
-                "th", "td", "pre", "span", "strong", "em", "ul", "li", "code"}
+                "th", "td", "pre", "span", "strong", "em", "ul", "li", "code", "script"}
 
 
 class Checker(HTMLParser):
@@ -42,7 +42,7 @@ class Checker(HTMLParser):
             self.images.append(attrs)
             if not attrs.get("alt"):
                 self.problems.append("img without alt")
-        if tag == "link" or tag == "script":
+        if tag == "link" or (tag == "script" and "src" in attrs):  # inline scripts only (the explorer)
             self.external.append(f"<{tag}>")
         if tag not in VOID:
             self.stack.append((tag, self.getpos()))
@@ -96,6 +96,7 @@ def test_checker_catches_broken_markup():
     assert _check("<div><p>x</div>").problems
     assert _check('<img src="a.png">').problems == ["img without alt"]
     assert _check('<img alt="a" src="https://example.org/a.png">').external
+    assert _check('<script src="explorer.js"></script>').external
 
 
 def test_text_is_escaped():

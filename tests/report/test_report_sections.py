@@ -21,7 +21,8 @@ def _table(doc, name):
 
 def test_full_campaign_has_every_section(built):
     doc = built.doc
-    assert [s.id for s in doc.sections] == ["study", "baseline", "map", "doe", "surfaces", "optima", "pareto"]
+    assert [s.id for s in doc.sections] == [
+        "summary", "baseline", "map", "doe", "surfaces", "optima", "pareto", "study"]
     names = {f.name for f in doc.figures()}
     assert {"mission_profile", "engine_profile", "map_overview", "doe_scatter_matrix", "convergence_fuel_opt",
             "pareto_front"} <= names
@@ -30,7 +31,7 @@ def test_full_campaign_has_every_section(built):
 def test_doe_only_campaign_shows_only_its_sections(make_campaign, fast_figures):
     c = make_campaign(with_search=False)
     _, doc = _doc(c)
-    assert [s.id for s in doc.sections] == ["study", "baseline", "map", "doe"]
+    assert [s.id for s in doc.sections] == ["summary", "baseline", "map", "doe", "study"]
 
 
 def test_analytic_adapter_has_no_map(make_campaign, fast_figures):
@@ -38,7 +39,7 @@ def test_analytic_adapter_has_no_map(make_campaign, fast_figures):
     for rec in c.records:  # an analytic adapter returns no series
         object.__setattr__(rec, "series_path", None)
     _, doc = _doc(c)
-    assert [s.id for s in doc.sections] == ["study", "baseline", "doe"]
+    assert [s.id for s in doc.sections] == ["summary", "baseline", "doe", "study"]
 
 
 def test_header_counts(built):
@@ -47,7 +48,6 @@ def test_header_counts(built):
     n = len(campaign.records)
     assert rows["Simulations stored"] == f"{n} (ok {n - 6}, failed 3, infeasible 3)"
     assert rows["Adapter"] == "rotorcraft-mission"
-    assert rows["Last run wall time"] == "1 h 02 min 03 s"
     assert rows["Study file SHA-256"] == load_study_info(campaign.study_file).sha256
 
 

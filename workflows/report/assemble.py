@@ -8,20 +8,23 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from workflows.report import search_sections, sections, sensitivity_section
+from workflows.report import search_sections, sections, sensitivity_section, summary_section
 from workflows.report.collect import ReportData
 from workflows.report.document import Document, Section
+from workflows.report.explorer import explorer_block
 from workflows.report.sections import Log, ReportOptions
+from workflows.report.timings_section import appendix_section
 
 
 def build_document(data: ReportData, options: ReportOptions | None = None, *,
                    predictors: Mapping[str, Callable[[np.ndarray], Mapping[str, np.ndarray]]] | None = None,
-                   log: Log | None = None) -> Document:
-    """All sections whose steps have run, in reading order."""
+                   log: Log | None = None, pareto_models: Mapping[str, object] | None = None) -> Document:
+    """The summary, then all sections whose steps have run, in reading order, then the study's
+    metadata as an appendix. ``pareto_models``: fitted Pareto models by step name (the explorer's
+    accepted-trade control; without them it shows the front only)."""
     options = options or ReportOptions()
     say = log or (lambda _m: None)
     builders = [
-        lambda: sections.header_section(data),
         lambda: sections.baseline_section(data, say),
         lambda: sections.map_section(data, say),
         lambda: sections.doe_section(data, options, say),
@@ -36,6 +39,9 @@ def build_document(data: ReportData, options: ReportOptions | None = None, *,
         if section is not None:
             built.append(section)
             say(f"report: section {i}/{len(builders)} {section.title}")
+    explorer = explorer_block(data, pareto_models or {}, say)
+    built.insert(0, summary_section.summary_section(data, built, say, explorer))
+    built.append(appendix_section(data))
     _unique_names(built)
     return Document(f"Study report: {data.study.name}", data.study.description, built)
 

@@ -82,9 +82,11 @@ def make_report(
     records: Sequence[Record] | None = None,
     predictors: Mapping[str, Callable] | None = None,
     log: Callable[[str], None] | None = None,
+    pareto_models: Mapping[str, Any] | None = None,
 ) -> tuple[ReportData, ReportFiles, float]:
     """Collect, lay out and write a report; returns the data, the files and the elapsed seconds.
-    ``summary`` and ``records`` default to what ``results_dir`` holds."""
+    ``summary``, ``records``, ``predictors`` (surfaces) and ``pareto_models`` default to what
+    ``results_dir`` holds."""
     t0 = time.perf_counter()
     results_dir = Path(results_dir)
     say = log or (lambda _m: None)
@@ -99,6 +101,11 @@ def make_report(
         from workflows.report.surfaces import ArtifactReader, load_predictors
 
         predictors = load_predictors(ArtifactReader(results_dir), summary)
-    document = build_document(data, options, predictors=predictors, log=say)
+    if pareto_models is None:
+        from workflows.report.explorer import load_pareto_models
+        from workflows.report.surfaces import ArtifactReader
+
+        pareto_models = load_pareto_models(ArtifactReader(results_dir), summary)
+    document = build_document(data, options, predictors=predictors, log=say, pareto_models=pareto_models)
     files = write_report(document, data, out_dir, formats=formats, log=say)
     return data, files, time.perf_counter() - t0

@@ -13,7 +13,7 @@ import datetime as _dt
 import json
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +22,7 @@ import pandas as pd
 
 from simulators.errors import InputError
 from workflows.report import keys
+from workflows.report.store_times import StoreTimes, store_times
 from workflows.report.study_info import (  # noqa: F401 - re-exported: the report's data model
     Area,
     Corridor,
@@ -99,6 +100,10 @@ class ReportData:
     areas: tuple[Area, ...]
     summary: Mapping[str, Any]
     corridors: tuple[Corridor, ...] = ()
+    # -- issue 19 additions: the summary's explorer and the step timings --------------------------
+    front_runs: Mapping[str, Mapping[int, Run]] = field(default_factory=dict)  # pareto step -> point
+    step_times: Mapping[str, StoreTimes] = field(default_factory=dict)  # requesting step -> store times
+    campaign_times: StoreTimes | None = None
 
     def steps_of(self, kind: str, *, run_only: bool = True) -> list[StepResult]:
         return [s for s in self.steps if s.kind == kind and (s.has_run or not run_only)]
@@ -234,6 +239,25 @@ def _verified_refs(step: StepResult) -> list[tuple[str, str | None, Mapping[str,
     return refs
 
 
+def front_runs(steps: Sequence[StepResult], records: Sequence[Record], study: StudyInfo,
+               results_dir: Path) -> dict[str, dict[int, Run]]:
+    """The simulated points of each Pareto front with their series (ground track, profile), by pareto
+    step and point index: what the explorer highlights."""
+    out: dict[str, dict[int, Run]] = {}
+    for step in steps:
+        if step.kind != "pareto" or not isinstance(step.entry, Mapping):
+            continue
+        for i, point in enumerate(step.entry.get("points") or []):
+            key = keys.first(point, "record.key")
+            rec = find_record(records, study, key=key) if key else None
+            if rec is not None and rec.status == "ok":
+                index = int(point.get("index", i))
+                out.setdefault(step.name, {})[index] = Run(
+                    f"{step.name} point {index}", rec.key, _finite(rec.design), _finite(rec.outputs),
+                    rec.status, _series_of(rec, results_dir))
+    return out
+
+
 def collect_from_records(
     study: StudyInfo,
     summary: Mapping[str, Any],
@@ -306,7 +330,11 @@ def collect_from_records(
             if rec is not None:
                 runs[label] = Run(label, rec.key, _finite(rec.design), _finite(rec.outputs), rec.status,
                                   _series_of(rec, results_dir), index=len(runs) + ("baseline" not in runs))
+    step_times, campaign_times = store_times(records)
     return ReportData(
+        step_times=step_times,
+        campaign_times=campaign_times,
+        front_runs=front_runs(steps, records, study, results_dir),
         study=study,
         package_version=__version__,
         generated_utc=_dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),

@@ -16,7 +16,17 @@ class Text:
     text: str
 
 
-Block = Text | Table | Figure
+@dataclass(frozen=True)
+class Interactive:
+    """A block for the HTML page only (the Pareto explorer): its markup, inlined as is, and the plain
+    text that stands in for it in Markdown."""
+
+    name: str
+    html: str
+    fallback: str = ""
+
+
+Block = Text | Table | Figure | Interactive
 
 
 @dataclass(frozen=True, eq=False)

@@ -1,6 +1,7 @@
 """A :class:`~workflows.report.document.Document` as one self-contained HTML5 page: figures embedded as
-PNG data URIs, CSS inline (with a print stylesheet), no script, no external resource, so that it reads
-the same offline, in a browser and on paper."""
+PNG data URIs, CSS inline (with a print stylesheet), no external resource, so that it reads the same
+offline, in a browser and on paper. The only script is the Pareto explorer's
+(:mod:`workflows.report.explorer`), inlined with its data; the static figures stay for print."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import base64
 import struct
 from html import escape
 
-from workflows.report.document import Document, Text
+from workflows.report.document import Document, Interactive, Text
 from workflows.report.figures import Figure
 from workflows.report.tables import Table
 
@@ -36,7 +37,25 @@ tbody tr:nth-child(even) td { background: #fafbfc; }
 figure { margin: 1rem 0 1.5rem; }
 figure img { max-width: 100%; height: auto; border: 1px solid var(--rule); }
 footer { color: var(--muted); font-size: .8rem; border-top: 1px solid var(--rule); padding: .8rem 2rem; }
+.explorer { border: 1px solid var(--rule); padding: .2rem 1rem 1rem; margin: 1rem 0; }
+.explorer-grid { display: grid; grid-template-columns: repeat(auto-fit, minmax(460px, 1fr)); gap: .6rem; }
+.explorer-plot svg { max-width: 100%; height: auto; font-family: inherit; }
+.explorer-pt { cursor: pointer; }
+.explorer-pt.explorer-on { stroke: #d62728; stroke-width: 3; }
+.explorer-panel table { font-size: .8rem; margin-bottom: .4rem; }
+.explorer-panel h4 { margin: .3rem 0; font-size: .95rem; }
+.explorer-design td { padding: .1rem .4rem; }
+.explorer-bar { display: inline-block; position: relative; width: 120px; height: 8px; background: var(--band);
+                border: 1px solid var(--rule); }
+.explorer-bar b, .explorer-bar i { position: absolute; top: -3px; height: 12px; }
+.explorer-bar b { width: 4px; margin-left: -2px; background: #d62728; }
+.explorer-bar i { width: 2px; margin-left: -1px; background: #888; }
+.explorer-bounds { color: var(--muted); }
+.explorer-trade { margin: .8rem 0 .3rem; }
+.explorer-trade input { width: min(420px, 90%); vertical-align: middle; }
+.explorer-legend { font-size: .8rem; color: var(--muted); margin: 0; }
 @media print {
+  .explorer { display: none; }
   @page { size: A4; margin: 15mm; }
   body { font-size: 10.5pt; }
   header.top { background: none; color: var(--ink); padding: 0 0 .5rem; border-bottom: 2px solid #000; }
@@ -102,6 +121,8 @@ def render_html(document: Document, *, footer: str = "") -> str:
                 blocks.append(table_html(block))
             elif isinstance(block, Figure):
                 blocks.append(figure_html(block))
+            elif isinstance(block, Interactive):
+                blocks.append(block.html)
         parts.append(f'<section id="{escape(section.id)}">\n<h2>{escape(section.title)}</h2>\n'
                      + "\n".join(blocks) + "\n</section>")
     subtitle = f"<p>{escape(document.subtitle)}</p>" if document.subtitle else ""

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from workflows.report.document import Document, Text
+from workflows.report.document import Document, Interactive, Text
 from workflows.report.figures import Figure
 from workflows.report.tables import Table
 
@@ -80,6 +80,8 @@ def render_markdown(document: Document, *, figure_folder: str = "figures", foote
                 out.append(table_markdown(block))
             elif isinstance(block, Figure):
                 out.append(figure_markdown(block, figure_folder))
+            elif isinstance(block, Interactive):
+                out.append(f"*{md_inline(block.fallback)}*")
             out.append("")
     if footer:
         out += ["---", "", md_text(footer), ""]

@@ -101,16 +101,8 @@ def header_section(data: ReportData) -> Section:
         ("Report generated", data.generated_utc),
         ("Simulations stored", f"{c.total} (ok {c.ok}, failed {c.failed}, infeasible {c.infeasible})"),
         ("Found in the store (cached) by the steps", str(c.cached)),
-        ("Simulation wall time (sum over evaluations)", _hms(c.simulated_wall_time_s)),
     ]
-    if c.step_wall_time_s is not None:
-        rows.append(("Step wall time (sum over steps)", _hms(c.step_wall_time_s)))
-    started, finished = data.summary.get("started_at"), data.summary.get("finished_at")
-    if isinstance(started, str):
-        rows.append(("Last run started", started))
-        elapsed = _elapsed_s(started, finished)
-        if elapsed is not None:
-            rows.append(("Last run wall time", _hms(elapsed)))
+    # timings: workflows/report/timings_section.py (the appendix)
     info = Table("study", "Study file and campaign", pd.DataFrame(rows, columns=["Item", "Value"]))
     pipeline = pd.DataFrame(
         [(st.name, st.kind, _state(st)) for st in data.steps],

@@ -27,6 +27,7 @@ import numpy as np
 from simulators.errors import InputError
 from surrogates.codec import CodecError
 from surrogates.persistence import load_document, read_document, save
+from workflows.step_timing import WorkCount
 from workflows.steps.base import Step, StepContext
 
 ARTIFACTS_DIR = "artifacts"
@@ -136,6 +137,7 @@ class ArtifactStore:
         self.log = log
         self.refusals: dict[str, str] = {}  # step -> why its artifact was not opened
         self._held: dict[str, tuple[str, Any]] = {}  # step -> (key, object) saved or loaded here
+        self.work = WorkCount()  # artifacts computed / reused (the step timings, workflows/step_timing.py)
 
     def folder(self, step_name: str) -> Path:
         path = artifact_folder(self.results_dir, step_name)
@@ -171,8 +173,11 @@ class ArtifactStore:
         if saved is None:
             saved = compute()
             self.save(step.name, saved, key)
-        elif reused:
-            self.log(f"{step.name}: {reused}")
+            self.work.computed += 1
+        else:
+            self.work.reused += 1
+            if reused:
+                self.log(f"{step.name}: {reused}")
         return saved, key
 
     def save(self, step_name: str, obj: Any, key: str) -> None:

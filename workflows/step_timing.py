@@ -1,0 +1,47 @@
+"""How long each step took when it last computed something, kept across runs in ``summary.json``.
+
+A rerun of a finished study reuses every step's artifact and finds every evaluation in the campaign
+store, so its wall times (a second for a DOE that took minutes) say how long the reuse took, not the
+step. Each step's entry therefore carries ``last_computed``: the wall time, the time (UTC) and the work
+of the last run in which the step simulated a design or computed an artifact; when a run only reused,
+the previous entry's ``last_computed`` is kept (``None`` if no run ever recorded it)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, replace
+from typing import Any
+
+
+@dataclass
+class WorkCount:
+    """What a run did: designs simulated, evaluations found in the store, artifacts computed and
+    artifacts reused (counted by the pipeline's context and artifact store)."""
+
+    simulated: int = 0
+    from_store: int = 0
+    computed: int = 0
+    reused: int = 0
+
+    def copy(self) -> WorkCount:
+        return replace(self)
+
+    def __sub__(self, other: WorkCount) -> WorkCount:
+        return WorkCount(self.simulated - other.simulated, self.from_store - other.from_store,
+                         self.computed - other.computed, self.reused - other.reused)
+
+    @property
+    def only_reused(self) -> bool:
+        """Nothing new was simulated or computed, and something was reused (a step that reuses
+        nothing, such as a report, computes every time)."""
+        return self.simulated == 0 and self.computed == 0 and (self.from_store > 0 or self.reused > 0)
+
+
+def last_computed(previous: Mapping[str, Any] | None, wall_time_s: float, work: WorkCount,
+                  now: str) -> dict[str, Any] | None:
+    """The ``last_computed`` record of a step's new entry: this run's (``at``: ``now``, wall time,
+    the work counts) unless this run only reused, then the ``previous`` entry's."""
+    if work.only_reused:
+        kept = (previous or {}).get("last_computed") if isinstance(previous, Mapping) else None
+        return dict(kept) if isinstance(kept, Mapping) else None
+    return {"at": now, "wall_time_s": float(wall_time_s), **asdict(work)}

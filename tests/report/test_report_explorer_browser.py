@@ -192,14 +192,15 @@ def test_the_accepted_trade_control_shows_the_design_study_select_returns(browse
 
 def test_the_page_logs_nothing_and_requests_nothing_from_the_network(browser, explored):
     browser.s("POST", "/url", {"url": explored.files.html.as_uri()})
-    console = [e for e in browser.log("browser") if e.get("level") in ("SEVERE", "WARNING")]
-    assert console == []
     urls = []
     for entry in browser.log("performance"):
         message = json.loads(entry["message"])["message"]
         if message.get("method") == "Network.requestWillBeSent":
             urls.append(message["params"]["request"]["url"])
-    assert urls and all(u.startswith(("file:", "data:")) for u in urls), urls
+    assert urls                                            # the log holds the page's own requests
+    assert [u for u in urls if not u.startswith(("file:", "data:"))] == []
     resources = browser.run(
         "return performance.getEntriesByType('resource').map(function (r) { return r.name; });")
     assert [r for r in resources if not r.startswith("data:")] == []
+    console = [e for e in browser.log("browser") if e.get("level") in ("SEVERE", "WARNING")]
+    assert console == []

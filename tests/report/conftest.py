@@ -232,3 +232,23 @@ def fast_figures(monkeypatch):
         return figures.Figure(name, title, tiny.getvalue(), b"<svg/>", caption)
 
     monkeypatch.setattr(figures, "render", render)
+
+
+def explorable(campaign: Campaign):
+    """Give the simulated front points of ``campaign`` stored records with series (ground tracks,
+    profiles), and return a Pareto model fitted on its front (the explorer's accepted-trade data)."""
+    from workflows.search.pareto_model import ParetoModel
+
+    points = campaign.summary["steps"]["front"]["points"]
+    for p in points:
+        if p.get("simulated"):
+            key = f"front{p['index']:059d}"
+            campaign._verified(key, p["design"], "front")
+            p["record"] = {"key": key, "status": "ok"}
+    names = list(VARS)
+    X = np.array([[p["design"][n] for n in names] for p in points])
+    F = np.array([[p["predicted"]["fuel_kg"], p["predicted"]["epnl_db"]] for p in points])
+    outputs = ("fuel_kg", "nox_kg", "epnl_db", "mission_time_s")
+    Y = np.array([[p["predicted"][o] for o in outputs] for p in points])
+    lower, upper = (np.array([VARS[n][0][i] for n in names]) for i in (0, 1))
+    return ParetoModel(objectives=("fuel_kg", "epnl_db"), outputs=outputs).fit(X, F, lower, upper, Y=Y)

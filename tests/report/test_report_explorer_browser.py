@@ -18,10 +18,9 @@ import subprocess
 import time
 import urllib.request
 
-import numpy as np
 import pytest
 
-from tests.report.conftest import VARS, Campaign
+from tests.report.conftest import VARS, Campaign, explorable
 from workflows.report.tables import format_value
 
 pytestmark = pytest.mark.browser
@@ -104,32 +103,17 @@ def browser(tmp_path_factory):
 
 class Explored:
     """A synthetic campaign whose simulated front points have stored records with ground tracks,
-    reported with a Pareto model fitted on its front (the report's explorer data)."""
+    reported with a Pareto model fitted on its front (:func:`tests.report.conftest.explorable`)."""
 
     def __init__(self, root):
         from workflows.report.assemble import build_document
         from workflows.report.collect import collect_from_records, load_study_info
         from workflows.report.export import write_report
-        from workflows.search.pareto_model import ParetoModel
 
         c = self.campaign = Campaign(root)
-        points = c.summary["steps"]["front"]["points"]
-        for p in points:
-            if p.get("simulated"):
-                key = f"front{p['index']:059d}"
-                c._verified(key, p["design"], "front")
-                p["record"] = {"key": key, "status": "ok"}
-        names = [v.name for v in load_study_info(c.study_file).variables]
-        X = np.array([[p["design"][n] for n in names] for p in points])
-        F = np.array([[p["predicted"]["fuel_kg"], p["predicted"]["epnl_db"]] for p in points])
-        outputs = ("fuel_kg", "nox_kg", "epnl_db", "mission_time_s")
-        Y = np.array([[p["predicted"][o] for o in outputs] for p in points])
-        lower = np.array([VARS[n][0][0] for n in names])
-        upper = np.array([VARS[n][0][1] for n in names])
-        self.model = ParetoModel(objectives=("fuel_kg", "epnl_db"), outputs=outputs)
-        self.model.fit(X, F, lower, upper, Y=Y)
-        self.points = points
-        self.names = names
+        self.model = explorable(c)
+        self.points = c.summary["steps"]["front"]["points"]
+        self.names = list(VARS)
         data = collect_from_records(load_study_info(c.study_file), c.summary, c.records, c.results)
         self.doc = build_document(data, pareto_models={"front_model": self.model})
         self.files = write_report(self.doc, data, root / "report", formats=("html",))

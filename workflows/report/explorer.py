@@ -33,6 +33,7 @@ from workflows.report.step_facts import (
     selection_result,
 )
 from workflows.report.summary_section import headline_outputs
+from workflows.report.summary_text import LEVEL_UNITS
 from workflows.report.tables import header
 
 TRACK_POINTS = 300       # ground-track and profile points kept per flight (page size)
@@ -103,11 +104,14 @@ def _numbers(values: Mapping[str, float] | None) -> dict[str, float] | None:
     return {k: float(v) for k, v in values.items() if isinstance(v, int | float) and math.isfinite(v)}
 
 
-def trade_candidates(model: Any, objective: str, chosen: float | None,
-                     variables: list[str]) -> dict[str, Any] | None:
-    """The accepted-trade control's candidates: for relative increases of ``objective`` from 0 to
-    the whole front (:data:`TRADE_STEPS` steps, plus ``chosen``), the selection rule's design on the
-    Pareto ``model`` (trade parameter, design, predicted outputs, limit)."""
+def trade_candidates(model: Any, objective: str, chosen: tuple[float, bool] | None, variables: list[str],
+                     log: Log | None = None, level: bool = False) -> dict[str, Any] | None:
+    """The accepted-trade control's candidates: for increases of ``objective`` from 0 to the whole
+    front (:data:`TRADE_STEPS` steps, plus the study's ``chosen`` (increase, relative)), the
+    selection rule's design on the Pareto ``model`` (trade parameter, design by ``variables`` name,
+    predicted outputs, limit). Increases are relative or absolute as the study's choice is; without
+    one, relative (percent of the optimum) unless the objective is a ``level`` (dB) or its optimum is
+    near zero against the front's spread (an analytic problem's f1 = 0): then absolute, in its units."""
     from workflows.search.selection import SelectionError, select_accepted_increase
 
     if model is None or objective not in tuple(model.objectives):
@@ -115,27 +119,34 @@ def trade_candidates(model: Any, objective: str, chosen: float | None,
     k = list(model.objectives).index(objective)
     ends = np.asarray(model.extremes)
     best, worst = float(ends[k, k]), float(ends[1 - k, k])
-    if not best or worst <= best:
+    if not worst > best:
         return None
-    full = 100.0 * (worst - best) / abs(best)
-    values = set(np.round(np.linspace(0.0, full, TRADE_STEPS + 1), 6).tolist())
-    if chosen is not None and 0 <= chosen <= full:
-        values.add(float(chosen))
+    relative = chosen[1] if chosen is not None else (not level and abs(best) > 1e-3 * (worst - best))
+    if relative and not best:
+        return None
+    full = 100.0 * (worst - best) / abs(best) if relative else worst - best
+    values = set(np.linspace(0.0, full, TRADE_STEPS + 1).tolist())
+    if chosen is not None and 0 <= chosen[0] <= full:
+        values.add(float(chosen[0]))
     names = list(model.outputs or ())
-    out = []
+    out, failed = [], 0
     for inc in sorted(values):
         try:
-            sel = select_accepted_increase(model, k, min(inc, full * (1 - 1e-9)), relative=True)
-        except SelectionError:
+            sel = select_accepted_increase(model, k, min(inc, full * (1 - 1e-9)), relative=relative)
+        except (SelectionError, ValueError):  # the rule finds no design at this increase
+            failed += 1
             continue
         predicted = {n: float(v) for n, v in zip(names, sel.outputs, strict=True)}
         for j, n in enumerate(model.objectives):
             predicted.setdefault(n, float(sel.objectives[j]))
         design = dict(zip(variables, (float(v) for v in sel.design), strict=True))
-        out.append({"increase_pct": inc, "s": float(sel.s), "limit": float(sel.limit), "design": design,
+        out.append({"increase": inc, "s": float(sel.s), "limit": float(sel.limit), "design": design,
                     "predicted": predicted})
-    return {"objective": objective, "relative": True, "optimum": best, "max_pct": full,
-            "chosen_pct": chosen, "candidates": out}
+    if failed and log is not None:
+        log(f"report: explorer: the selection rule found no design at {failed} of {len(values)} "
+            f"accepted increases of {objective}; those are left out of the slider")
+    return {"objective": objective, "relative": relative, "optimum": best, "max": full,
+            "chosen": chosen[0] if chosen is not None else None, "candidates": out}
 
 
 def _front_step(data: ReportData) -> tuple[StepResult | None, StepResult | None, str | None]:
@@ -156,7 +167,8 @@ def _front_step(data: ReportData) -> tuple[StepResult | None, StepResult | None,
     return step, None, model
 
 
-def explorer_payload(data: ReportData, pareto_models: Mapping[str, Any]) -> dict[str, Any] | None:
+def explorer_payload(data: ReportData, pareto_models: Mapping[str, Any],
+                     log: Log | None = None) -> dict[str, Any] | None:
     """The JSON the explorer script reads (see the module docstring); ``None`` without a front."""
     step, sel_step, model_step = _front_step(data)
     if step is None:
@@ -181,8 +193,8 @@ def explorer_payload(data: ReportData, pareto_models: Mapping[str, Any]) -> dict
     outputs = list(dict.fromkeys([*objectives, *headline_outputs(data)]))
     model = pareto_models.get(model_step) if model_step else None
     accepted = selection.accepted if selection is not None else None
-    trade_objective = accepted[0] if accepted and accepted[2] else objectives[0]
-    chosen = accepted[1] if accepted and accepted[2] and accepted[0] == trade_objective else None
+    trade_objective = accepted[0] if accepted else objectives[0]
+    chosen = (accepted[1], accepted[2]) if accepted else None
     return {
         "front": step.name, "model": model_step, "objectives": objectives, "outputs": outputs,
         "labels": {o: header(o, data.study.output_units(o)) for o in outputs},
@@ -198,7 +210,8 @@ def explorer_payload(data: ReportData, pareto_models: Mapping[str, Any]) -> dict
             "design": _numbers(selection.design)},
         "tracks": tracks, "profiles": profiles,
         "areas": [frame.xy(*fig.circle_lat_lon(a, 49)) for a in data.areas] if frame is not None else [],
-        "trade": trade_candidates(model, trade_objective, chosen, [v.name for v in data.study.variables]),
+        "trade": trade_candidates(model, trade_objective, chosen, [v.name for v in data.study.variables],
+                                  log, data.study.output_units(trade_objective) in LEVEL_UNITS),
     }
 
 
@@ -247,7 +260,7 @@ def load_pareto_models(reader: Any, summary: Mapping[str, Any]) -> dict[str, Any
 
 
 def explorer_block(data: ReportData, pareto_models: Mapping[str, Any], log: Log) -> Interactive | None:
-    payload = explorer_payload(data, pareto_models)
+    payload = explorer_payload(data, pareto_models, log)
     if payload is None:
         return None
     n = len((payload.get("trade") or {}).get("candidates", []))

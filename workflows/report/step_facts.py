@@ -115,8 +115,8 @@ def optimum_result(data: ReportData, step: StepResult) -> Result | None:
     e = step.entry
     simulated = {**_floats(_get(e, "simulated")), **run.outputs}
     predicted = _floats(_get(e, "predicted"))
-    return Result(step.name, "optimise", run.design, simulated, predicted,
-                  relative_error_pct(predicted, simulated), "RSM",
+    errors = relative_error_pct(predicted, simulated) or _floats(_get(e, "rsm_error_pct"))
+    return Result(step.name, "optimise", run.design, simulated, predicted, errors, "RSM",
                   objective=_get(e, "objective") or step.options.get("objective"),
                   sense=_get(e, "sense") or "minimise")
 
@@ -130,8 +130,8 @@ def selection_result(data: ReportData, step: StepResult) -> Result | None:
     predicted = _floats(_get(e, "predicted"))
     met = _get(e, "accepted_trade_met")
     trade = _get(e, "trade_parameter")
-    return Result(step.name, "select", run.design, simulated, predicted,
-                  relative_error_pct(predicted, simulated), "Pareto model",
+    errors = relative_error_pct(predicted, simulated) or _floats(_get(e, "pareto_model_error_pct"))
+    return Result(step.name, "select", run.design, simulated, predicted, errors, "Pareto model",
                   choice=_get(e, "choice"),
                   trade_parameter=float(trade) if isinstance(trade, int | float) else None,
                   accepted=_accepted(step, {o.name: o.sense for o in data.study.outputs}),

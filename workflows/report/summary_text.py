@@ -64,6 +64,11 @@ def change_phrase(name: str, value: float, base: float, units: str) -> str:
     return f"{word} {amount} {less if pct < 0 else more} ({shown})"
 
 
+def _flush(x: float, span: float) -> float:
+    """A round-off residue (below 1e-9 of the variable's range) reads as 0."""
+    return 0.0 if abs(x) < 1e-9 * span else x
+
+
 def design_phrase(design: Mapping[str, float], study: StudyInfo, most: int = 2) -> str:
     """The design variables that moved most from the baseline, relative to their ranges:
     ``loiter_speed_kt at 80 kt (baseline 60 kt) and loiter_alt_ft at 1500 ft (baseline 1000 ft)``."""
@@ -79,8 +84,8 @@ def design_phrase(design: Mapping[str, float], study: StudyInfo, most: int = 2) 
     moved.sort(key=lambda t: -t[0])
     if not moved:
         return "with every design variable within 5 % of its range of the baseline"
-    parts = [f"{v.name} at {quantity(x, v.units)} (baseline {quantity(v.baseline, v.units)})"
-             for _, v, x in moved[:most]]
+    parts = [f"{v.name} at {quantity(_flush(x, v.upper - v.lower), v.units)} "
+             f"(baseline {quantity(v.baseline, v.units)})" for _, v, x in moved[:most]]
     text = "with " + " and ".join(parts)
     rest = len(moved) - most
     if rest > 0:
@@ -104,7 +109,7 @@ def _error_clause(result: Result, outputs: Sequence[str]) -> str:
     if not errs or result.model is None:
         return ""
     what = "the response surfaces" if result.model == "RSM" else "the Pareto model"
-    return f"; {what} predicted these outputs within {max(errs):.2g} %"
+    return f"; {what} predicted these outputs within {format_value(float(max(errs)))} %"
 
 
 def _objective_word(result: Result) -> str:

@@ -209,25 +209,27 @@
     html("p", "No Pareto model of this front could be read: the accepted-trade control is not available.",
          tradeBox, "caption");
   } else {
-    var label = html("label", "Accepted increase of " + T.objective + " over its optimum on the front [%]: ", tradeBox);
+    var unit = T.relative ? "%" : (D.units[T.objective] && D.units[T.objective] !== "-" ? D.units[T.objective] : "");
+    var label = html("label", "Accepted increase of " + T.objective + " over its optimum on the front" +
+                     (unit ? " [" + unit + "]" : "") + ": ", tradeBox);
     label.setAttribute("for", "explorer-slider");
     var slider = html("input", null, tradeBox);
     slider.type = "range"; slider.id = "explorer-slider"; slider.min = 0; slider.max = T.candidates.length - 1;
     slider.step = 1;
     var start = 0;
-    T.candidates.forEach(function (c, i) { if (T.chosen_pct !== null && c.increase_pct === T.chosen_pct) { start = i; } });
+    T.candidates.forEach(function (c, i) { if (T.chosen !== null && c.increase === T.chosen) { start = i; } });
     slider.value = start;
     var shown = html("output", "", tradeBox);
     shown.id = "explorer-increase";
     var choose = function () {
       var c = T.candidates[+slider.value], box = document.getElementById("explorer-choice");
-      shown.textContent = " " + fmt(c.increase_pct) + " %";
+      shown.textContent = " " + fmt(c.increase) + (unit ? " " + unit : "");
       box.textContent = "";
-      shown.setAttribute("data-increase", String(c.increase_pct));
-      html("h4", "study select --accept-increase " + T.objective + "=" + fmt(c.increase_pct) +
-           "% chooses: trade parameter s = " + fmt(c.s) + ", " + T.objective + " limit " + fmt(c.limit), box);
+      shown.setAttribute("data-increase", String(c.increase));
+      html("h4", "study select --accept-increase " + T.objective + "=" + fmt(c.increase) +
+           (T.relative ? "%" : "") + " chooses: trade parameter s = " + fmt(c.s) + ", " + T.objective + " limit " + fmt(c.limit), box);
       var cols = [["Pareto model", c.predicted], ["Baseline", D.baseline ? D.baseline.outputs : null]];
-      if (T.chosen_pct !== null && c.increase_pct === T.chosen_pct && D.selection) {
+      if (T.chosen !== null && c.increase === T.chosen && D.selection) {
         cols.splice(1, 0, ["Simulated (" + D.selection.label + ")", D.selection.outputs]);
       }
       outputsTable(box, cols);

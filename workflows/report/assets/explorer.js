@@ -246,4 +246,5 @@
   }
   var first = D.points.filter(function (p) { return p.simulated && !p.excluded; })[0] || D.points[0];
   if (first) { show(first); }
+  if (window.performance && performance.mark) { performance.mark("explorer-drawn"); }  // benchmarks
 })();

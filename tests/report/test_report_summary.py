@@ -44,7 +44,7 @@ def test_sentences_say_what_each_result_changes(make_campaign, fast_figures):
     assert ("cruise_alt_ft at 2000 ft (baseline 1500 ft) and loiter_speed_kt at 70 kt (baseline 60 kt)"
             in fuel_opt)
     assert "(1 other variable moved" in fuel_opt
-    assert "response surfaces predicted these outputs within 1.000 %" in fuel_opt   # predicted = 1.01 sim
+    assert "response surfaces predicted these outputs within 1 %" in fuel_opt   # predicted = 1.01 sim
     pick = next(t for t in _texts(summary) if t.startswith("pick"))
     # 100 (283.24 - 280) / 280 = 1.16 %: the cost of the accepted trade against the fuel optimum
     assert "by accepting 3 % more fuel than at the front's fuel end" in pick

@@ -109,7 +109,9 @@ def _error_clause(result: Result, outputs: Sequence[str]) -> str:
     if not errs or result.model is None:
         return ""
     what = "the response surfaces" if result.model == "RSM" else "the Pareto model"
-    return f"; {what} predicted these outputs within {format_value(float(max(errs)))} %"
+    worst = float(max(errs))
+    shown = f"{worst:.0f}" if worst >= 10 else f"{worst:.2g}"
+    return f"; {what} predicted these outputs within {shown} %"
 
 
 def _objective_word(result: Result) -> str:

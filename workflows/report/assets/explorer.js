@@ -10,7 +10,8 @@
   var D = JSON.parse(holder.textContent);
   var SVG = "http://www.w3.org/2000/svg";
   var W = 460, H = 330, M = {l: 62, r: 14, t: 12, b: 44};
-  var COL = {base: "#1b1b1b", sel: "#ff7f0e", pt: "#1f77b4", hi: "#d62728", cand: "#2ca02c", pred: "#7f9fbf"};
+  var COL = {base: "#1b1b1b", sel: "#ff7f0e", pt: "#1f77b4", hi: "#d62728", cand: "#2ca02c", pred: "#7f9fbf",
+             area: "#8e44ad"};
 
   // Display text of a number: 4 significant figures, as the report's tables (tables.format_value).
   function fmt(v) {
@@ -134,7 +135,7 @@
   if (trackSets.length) {
     var e = extent(trackSets);
     MP = plot(document.getElementById("explorer-map"), e[0], e[1], "East [km]", "North [km]", true, "Ground tracks");
-    D.areas.forEach(function (a) { line(MP, a, {stroke: "crimson", "stroke-width": 1.4}); });
+    D.areas.forEach(function (a) { line(MP, a, {stroke: COL.area, "stroke-width": 1.4, "stroke-dasharray": "2 2"}); });
     line(MP, D.tracks.baseline, {stroke: COL.base, "stroke-width": 1.6});
     line(MP, D.tracks.selection, {stroke: COL.sel, "stroke-width": 1.6, "stroke-dasharray": "5 3"});
   }
@@ -154,7 +155,7 @@
     });
   }
   legend(document.getElementById("explorer-map"), [["baseline", COL.base], ["selection", COL.sel],
-    ["pointed front point", COL.hi], ["populated area", "crimson"]]);
+    ["pointed front point", COL.hi], ["populated area", COL.area]]);
 
   // ------------------------------------------------------------------------------ panels
   function designBars(box, design) {

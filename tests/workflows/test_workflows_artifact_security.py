@@ -106,7 +106,9 @@ def test_an_earlier_format_pickle_is_never_opened_by_run_select_or_report(campai
     assert main(["report", str(study), "--results", str(results), "--format", "md", "--quiet"]) == 0
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["report: artifacts/rsm/artifact.pkl is a pickle of an earlier version, not opened; "
-                   "no surfaces of step rsm"]
+                   "no surfaces of step rsm",
+                   "report: artifacts/front_model/artifact.pkl is a pickle of an earlier version, "
+                   "not opened; no accepted-trade control for step front_model"]
     assert main(["select", str(study), "--results", str(results), "--trade", "0.5"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and len(err[0]) <= 300

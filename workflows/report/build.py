@@ -103,9 +103,8 @@ def make_report(
         predictors = load_predictors(ArtifactReader(results_dir), summary)
     if pareto_models is None:
         from workflows.report.explorer import load_pareto_models
-        from workflows.report.surfaces import ArtifactReader
 
-        pareto_models = load_pareto_models(ArtifactReader(results_dir), summary)
+        pareto_models = load_pareto_models(results_dir, summary)
     document = build_document(data, options, predictors=predictors, log=say, pareto_models=pareto_models)
     files = write_report(document, data, out_dir, formats=formats, log=say)
     return data, files, time.perf_counter() - t0

@@ -14,8 +14,10 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from collections.abc import Mapping
 from importlib import resources
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -244,16 +246,22 @@ def explorer_html(payload: Mapping[str, Any]) -> str:
             f"<script>{asset('explorer.js')}</script>")
 
 
-def load_pareto_models(reader: Any, summary: Mapping[str, Any]) -> dict[str, Any]:
-    """The fitted Pareto models of the pareto_model steps that have run, by step name (``reader``
-    has ``load_artifact``, e.g. :class:`workflows.report.surfaces.ArtifactReader`); a step whose
-    artifact is missing or refused gets none (the explorer then says its trade control is off)."""
+def load_pareto_models(results_dir: Path, summary: Mapping[str, Any]) -> dict[str, Any]:
+    """The fitted Pareto models of the pareto_model steps that have run, by step name, read from the
+    campaign's artifacts (data, never pickles: :func:`workflows.steps.artifacts.read_artifact`); a
+    step whose artifact is missing or refused gets none (one line on stderr says why, and the
+    explorer says its accepted-trade control is off)."""
     from workflows.search.pareto_model import ParetoModel
+    from workflows.steps.artifacts import ArtifactRefused, read_artifact
 
     out: dict[str, Any] = {}
     for name, entry in (summary.get("steps") or {}).items():
         if isinstance(entry, Mapping) and entry.get("kind") == "pareto_model" and entry.get("artifact_hash"):
-            model = reader.load_artifact(name, inputs_hash=entry["artifact_hash"])
+            try:
+                model = read_artifact(Path(results_dir), name, entry["artifact_hash"])
+            except ArtifactRefused as error:
+                print(f"report: {error}; no accepted-trade control for step {name}", file=sys.stderr)
+                continue
             if isinstance(model, ParetoModel):
                 out[name] = model
     return out

@@ -29,6 +29,7 @@ from workflows.step_timing import last_computed
 from workflows.steps import step_class
 from workflows.steps.artifacts import ArtifactStore
 from workflows.steps.base import Record, Step
+from workflows.steps.results.codec import to_entry
 from workflows.study import Study
 
 SUMMARY_NAME = "summary.json"
@@ -363,11 +364,10 @@ def run_pipeline(
                 )
             ctx.log(f"step {spec.name} ({spec.kind})")
             t0, work = time.perf_counter(), ctx.artifacts.work.copy()
-            entry = dict(cls(spec.name, spec.options).run(ctx))
-            entry.setdefault("kind", spec.kind)
-            entry.setdefault("wall_time_s", round(time.perf_counter() - t0, 3))
-            entry["last_computed"] = last_computed(summary["steps"].get(spec.name), entry["wall_time_s"],
-                                                   ctx.artifacts.work - work, _now())
+            result = cls(spec.name, spec.options).run(ctx)
+            wall = round(time.perf_counter() - t0, 3)
+            timing = last_computed(summary["steps"].get(spec.name), wall, ctx.artifacts.work - work, _now())
+            entry = to_entry(dataclasses.replace(result, wall_time_s=wall, last_computed=timing))
             summary["steps"][spec.name] = entry
             ctx.summary[spec.name] = entry
             summary["campaign"] = ctx.campaign.counts(identity=ctx.identity)

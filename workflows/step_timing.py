@@ -9,7 +9,7 @@ the previous entry's ``last_computed`` is kept (``None`` if no run ever recorded
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 
@@ -37,11 +37,27 @@ class WorkCount:
         return self.simulated == 0 and self.computed == 0 and (self.from_store > 0 or self.reused > 0)
 
 
+@dataclass(frozen=True)
+class LastComputed:
+    """A step entry's ``last_computed``: when (UTC, ISO 8601, the step's end) and how long (wall
+    time, seconds) the step ran the last time it computed something, and the work it did then."""
+
+    at: str
+    wall_time_s: float
+    simulated: int
+    from_store: int
+    computed: int
+    reused: int
+
+
 def last_computed(previous: Mapping[str, Any] | None, wall_time_s: float, work: WorkCount,
-                  now: str) -> dict[str, Any] | None:
-    """The ``last_computed`` record of a step's new entry: this run's (``at``: ``now``, wall time,
-    the work counts) unless this run only reused, then the ``previous`` entry's."""
+                  now: str) -> LastComputed | None:
+    """The ``last_computed`` of a step's new entry: this run's (``at``: ``now``, wall time, the work
+    counts) unless this run only reused, then the ``previous`` entry's (None if it has none)."""
     if work.only_reused:
-        kept = (previous or {}).get("last_computed") if isinstance(previous, Mapping) else None
-        return dict(kept) if isinstance(kept, Mapping) else None
-    return {"at": now, "wall_time_s": float(wall_time_s), **asdict(work)}
+        kept = previous.get("last_computed") if isinstance(previous, Mapping) else None
+        names = {f.name for f in fields(LastComputed)}
+        if isinstance(kept, Mapping) and set(kept) == names:
+            return LastComputed(**kept)
+        return None
+    return LastComputed(now, float(wall_time_s), work.simulated, work.from_store, work.computed, work.reused)

@@ -10,7 +10,7 @@ import time
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.report.assemble import build_document
 from workflows.report.collect import collect_from_records, load_study_info
-from workflows.step_timing import WorkCount, last_computed
+from workflows.step_timing import LastComputed, WorkCount, last_computed
 from workflows.study import load_study
 
 STUDY = """\
@@ -28,14 +28,19 @@ pipeline:
 """
 
 
+def _lc(at: str, wall: float, simulated: int = 0) -> dict:
+    return {"at": at, "wall_time_s": wall, "simulated": simulated, "from_store": 0, "computed": 1,
+            "reused": 0}
+
+
 def test_a_run_that_only_reuses_keeps_the_computing_runs_figure():
-    previous = {"wall_time_s": 0.2, "last_computed": {"at": "T0", "wall_time_s": 276.5, "simulated": 600}}
+    previous = {"wall_time_s": 0.2, "last_computed": _lc("T0", 276.5, 600)}
     kept = last_computed(previous, 1.1, WorkCount(from_store=600), "T1")
-    assert kept == previous["last_computed"]
+    assert kept == LastComputed(**previous["last_computed"])
     fresh = last_computed(previous, 5.0, WorkCount(simulated=3, from_store=597), "T2")
-    assert fresh["at"] == "T2" and fresh["wall_time_s"] == 5.0 and fresh["simulated"] == 3
-    assert last_computed(None, 1.1, WorkCount(reused=1), "T3") is None      # never recorded
-    assert last_computed(None, 0.3, WorkCount(), "T4")["wall_time_s"] == 0.3  # reuses nothing: computes
+    assert fresh.at == "T2" and fresh.wall_time_s == 5.0 and fresh.simulated == 3
+    assert last_computed(None, 1.1, WorkCount(reused=1), "T3") is None       # never recorded
+    assert last_computed(None, 0.3, WorkCount(), "T4").wall_time_s == 0.3     # reuses nothing: computes
 
 
 def test_the_pipeline_records_and_keeps_last_computed(tmp_path):
@@ -61,8 +66,8 @@ def test_the_pipeline_records_and_keeps_last_computed(tmp_path):
 def test_the_appendix_shows_the_computing_runs_and_their_sum(make_campaign, fast_figures):
     c = make_campaign()
     steps = c.summary["steps"]
-    steps["doe"].update(wall_time_s=1.1, last_computed={"at": "2026-12-12T08:04:36Z", "wall_time_s": 276.5})
-    steps["rsm"].update(wall_time_s=0.4, last_computed={"at": "2026-12-12T08:07:33Z", "wall_time_s": 176.5})
+    steps["doe"].update(wall_time_s=1.1, last_computed=_lc("2026-12-12T08:04:36Z", 276.5, 61))
+    steps["rsm"].update(wall_time_s=0.4, last_computed=_lc("2026-12-12T08:07:33Z", 176.5))
     data = collect_from_records(load_study_info(c.study_file), c.summary, c.records, c.results)
     doc = build_document(data)
     table = next(t for t in doc.tables() if t.name == "step_timings").frame.set_index("Step")
@@ -76,7 +81,7 @@ def test_the_appendix_shows_the_computing_runs_and_their_sum(make_campaign, fast
     assert study[elapsed].startswith("not recorded")
     assert study["Last run: elapsed"] == "1 h 02 min 03 s"        # the summary's started/finished stamps
     for entry in steps.values():
-        entry.setdefault("last_computed", {"at": "2026-12-12T09:00:00+00:00", "wall_time_s": 10.0})
+        entry.setdefault("last_computed", _lc("2026-12-12T09:00:00Z", 10.0))
     data = collect_from_records(load_study_info(c.study_file), c.summary, c.records, c.results)
     study = dict(next(t for t in build_document(data).tables() if t.name == "study_timings")
                  .frame.itertuples(index=False))

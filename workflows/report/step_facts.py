@@ -3,9 +3,9 @@ each simulated optimum and each simulated selection (:class:`Result`), and the p
 front (:class:`FrontPoint`).
 
 Simulated values come from the campaign store (``ReportData.runs``); what only the step knows (the
-objective, the surfaces' or Pareto model's prediction, the accepted trade) from the step's result in
-``StepResult.entry``. This module is the one place of the summary/explorer code that reads step
-entries, so a change of the entries' form is handled here.
+objective, the surfaces' or Pareto model's prediction, the accepted trade) from the step's typed
+result ``StepResult.result`` (its entry as written where it could not be read). This module is the one
+place of the summary/explorer code that reads step results.
 """
 
 from __future__ import annotations
@@ -16,6 +16,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from workflows.report.collect import ReportData, StepResult
+
+
+def _of(step: StepResult) -> Any:
+    """The step's typed result where it could be read, else its entry as written."""
+    return step.result if getattr(step, "result", None) is not None else step.entry
 
 
 def _get(entry: Any, name: str) -> Any:
@@ -108,14 +113,19 @@ def baseline_result(data: ReportData) -> Result | None:
     return Result("Baseline", "baseline", base.design, base.outputs)
 
 
+def unreadable(step: StepResult) -> str | None:
+    """Why the step's entry could not be read as its result (one line ending in "rerun the step")."""
+    return getattr(step, "problem", None)
+
+
 def optimum_result(data: ReportData, step: StepResult) -> Result | None:
     run = data.runs.get(step.name)
-    if run is None or not step.has_run:
+    if run is None or not step.has_run or unreadable(step):
         return None
-    e = step.entry
+    e = _of(step)
     simulated = {**_floats(_get(e, "simulated")), **run.outputs}
     predicted = _floats(_get(e, "predicted"))
-    errors = relative_error_pct(predicted, simulated) or _floats(_get(e, "rsm_error_pct"))
+    errors = _floats(_get(e, "rsm_error_pct")) or relative_error_pct(predicted, simulated)
     return Result(step.name, "optimise", run.design, simulated, predicted, errors, "RSM",
                   objective=_get(e, "objective") or step.options.get("objective"),
                   sense=_get(e, "sense") or "minimise")
@@ -123,14 +133,14 @@ def optimum_result(data: ReportData, step: StepResult) -> Result | None:
 
 def selection_result(data: ReportData, step: StepResult) -> Result | None:
     run = data.runs.get(step.name)
-    if run is None or not step.has_run:
+    if run is None or not step.has_run or unreadable(step):
         return None
-    e = step.entry
+    e = _of(step)
     simulated = {**_floats(_get(e, "simulated")), **run.outputs}
     predicted = _floats(_get(e, "predicted"))
     met = _get(e, "accepted_trade_met")
     trade = _get(e, "trade_parameter")
-    errors = relative_error_pct(predicted, simulated) or _floats(_get(e, "pareto_model_error_pct"))
+    errors = _floats(_get(e, "pareto_model_error_pct")) or relative_error_pct(predicted, simulated)
     return Result(step.name, "select", run.design, simulated, predicted, errors, "Pareto model",
                   choice=_get(e, "choice"),
                   trade_parameter=float(trade) if isinstance(trade, int | float) else None,
@@ -156,14 +166,14 @@ def results(data: ReportData) -> list[Result]:
 
 
 def front_objectives(step: StepResult) -> list[str]:
-    value = _get(step.entry, "objectives") or step.options.get("objectives") or []
+    value = _get(_of(step), "objectives") or step.options.get("objectives") or []
     return [str(v) for v in value]
 
 
 def front_points(step: StepResult) -> list[FrontPoint]:
     """The points of a pareto step's front (surfaces' predictions, simulations where simulated)."""
     out = []
-    for i, p in enumerate(_get(step.entry, "points") or []):
+    for i, p in enumerate(_get(_of(step), "points") or []):
         sim = _get(p, "simulated")
         record = _get(p, "record")
         out.append(FrontPoint(
@@ -178,17 +188,17 @@ def front_points(step: StepResult) -> list[FrontPoint]:
 
 def pareto_model_of(data: ReportData, select: StepResult) -> str | None:
     """The pareto_model step a select step chose on."""
-    return select.options.get("pareto_model") or _get(select.entry, "pareto_model")
+    return select.options.get("pareto_model") or _get(_of(select), "pareto_model")
 
 
 def pareto_of_model(data: ReportData, model_step: str | None) -> str | None:
     """The pareto step a pareto_model step was fitted on."""
     for s in data.steps:
         if s.name == model_step:
-            return s.options.get("pareto") or _get(s.entry, "pareto")
+            return s.options.get("pareto") or _get(_of(s), "pareto")
     return None
 
 
 def artifact_hash(step: StepResult) -> str | None:
-    value = _get(step.entry, "artifact_hash")
+    value = _get(_of(step), "artifact_hash")
     return str(value) if value else None

@@ -14,7 +14,7 @@ from workflows.report import figures as fig
 from workflows.report.collect import ReportData
 from workflows.report.document import Section, Text
 from workflows.report.sections import Log
-from workflows.report.step_facts import Result, results
+from workflows.report.step_facts import Result, results, unreadable
 from workflows.report.summary_text import LEVEL_UNITS, sentence
 from workflows.report.tables import Table, header
 
@@ -111,6 +111,9 @@ def summary_section(data: ReportData, built: Sequence[Section], log: Log,
     optima = [r for r in rows if r.kind == "optimise"]
     for r in rows:
         blocks.append(Text(sentence(r, base, optima, outputs, data.study)))
+    for step in data.steps:
+        if step.kind in ("optimise", "select") and unreadable(step):
+            blocks.append(Text(f"{step.name}: not summarised: {unreadable(step)}"))
     if not rows:
         blocks.append(Text("No simulated baseline, optimum or selection yet: the sections below show "
                            "what the campaign holds so far."))

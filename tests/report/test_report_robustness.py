@@ -60,4 +60,8 @@ def test_a_selection_missing_a_field_is_one_line_and_the_front_is_still_shown(ma
     data, doc, html = _build(c, {"steps": {**c.summary["steps"], "pick": pick}}, c.records)
     pareto = doc.section("pareto")
     assert "steps.pick.trade_parameter: expected a number (missing) (rerun the step)" in _text(pareto)
-    assert pareto.figures() and not any(t.name == "selection_pick" for t in pareto.tables())
+    assert not any(t.name == "selection_pick" for t in pareto.tables())
+    summary = doc.sections[0]                                   # the front figure is in the summary
+    assert any(f.name.startswith("pareto_") for f in summary.figures())
+    assert "pick: not summarised: summary.json: steps.pick.trade_parameter" in _text(summary)
+    assert "pick, picked on the Pareto front" not in _text(summary)

@@ -14,7 +14,7 @@ import datetime as _dt
 import json
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from simulators.errors import InputError
+from workflows.report.store_times import StoreTimes, store_times
 from workflows.report.study_info import (  # noqa: F401 - re-exported: the report's data model
     Area,
     Corridor,
@@ -39,6 +40,7 @@ from workflows.steps.base import Record
 from workflows.steps.results import ResultError, StepSummary, read_entry
 from workflows.steps.results.doe import DoeResult
 from workflows.steps.results.optimise import OptimiseResult
+from workflows.steps.results.pareto import ParetoResult
 from workflows.steps.results.select import SelectResult
 
 STATUSES = ("ok", "infeasible", "failed")
@@ -117,6 +119,10 @@ class ReportData:
     areas: tuple[Area, ...]
     summary: Mapping[str, Any]
     corridors: tuple[Corridor, ...] = ()
+    # -- issue 19 additions: the summary's explorer and the step timings --------------------------
+    front_runs: Mapping[str, Mapping[int, Run]] = field(default_factory=dict)  # pareto step -> point
+    step_times: Mapping[str, StoreTimes] = field(default_factory=dict)  # requesting step -> store times
+    campaign_times: StoreTimes | None = None
 
     def steps_of(self, kind: str, *, run_only: bool = True) -> list[StepResult]:
         return [s for s in self.steps if s.kind == kind and (s.has_run or not run_only)]
@@ -252,6 +258,23 @@ def _verified_refs(step: StepResult) -> list[tuple[str, str | None, Mapping[str,
     return []
 
 
+def front_runs(steps: Sequence[StepResult], records: Sequence[Record], study: StudyInfo,
+               results_dir: Path) -> dict[str, dict[int, Run]]:
+    """The simulated points of each Pareto front with their series (ground track, profile), by pareto
+    step and point index: what the explorer highlights."""
+    out: dict[str, dict[int, Run]] = {}
+    for step in steps:
+        if not isinstance(step.result, ParetoResult):
+            continue
+        for point in step.result.points:
+            rec = find_record(records, study, key=point.record.key) if point.record else None
+            if rec is not None and rec.status == "ok":
+                out.setdefault(step.name, {})[point.index] = Run(
+                    f"{step.name} point {point.index}", rec.key, _finite(rec.design), _finite(rec.outputs),
+                    rec.status, _series_of(rec, results_dir))
+    return out
+
+
 def collect_from_records(
     study: StudyInfo,
     summary: Mapping[str, Any],
@@ -327,7 +350,11 @@ def collect_from_records(
             if rec is not None:
                 runs[label] = Run(label, rec.key, _finite(rec.design), _finite(rec.outputs), rec.status,
                                   _series_of(rec, results_dir), index=len(runs) + ("baseline" not in runs))
+    step_times, campaign_times = store_times(records)
     return ReportData(
+        step_times=step_times,
+        campaign_times=campaign_times,
+        front_runs=front_runs(steps, records, study, results_dir),
         study=study,
         package_version=__version__,
         generated_utc=_dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),

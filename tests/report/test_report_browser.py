@@ -6,6 +6,7 @@ Skipped with a message where Chromium is absent (Debian packages ``chromium``, `
 ``.ci/run`` installs them)."""
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -52,7 +53,12 @@ window.addEventListener("load", function () {
 
 def _chromium(args, profile: Path, timeout=90):
     if CHROMIUM is None:
-        pytest.skip("headless Chromium not found (install the Debian packages chromium and chromium-driver)")
+        # the browser tests are part of the suite: a machine without the browser fails them, unless the
+        # user opts out explicitly (ROTORSTUDY_NO_BROWSER=1, reported as a skip)
+        if os.environ.get("ROTORSTUDY_NO_BROWSER") == "1":
+            pytest.skip("ROTORSTUDY_NO_BROWSER=1: browser tests not run")
+        pytest.fail("headless Chromium not found (Debian packages chromium, chromium-driver); "
+                    "set ROTORSTUDY_NO_BROWSER=1 to skip the browser tests")
     cmd = [CHROMIUM, *FLAGS, f"--user-data-dir={profile}", *args]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
 

@@ -12,6 +12,7 @@ Skipped with a message where Chromium or ChromeDriver is absent (Debian packages
 from __future__ import annotations
 
 import json
+import os
 
 import pytest
 
@@ -27,7 +28,12 @@ ARROW_RIGHT = "\ue014"
 @pytest.fixture(scope="module")
 def browser(tmp_path_factory):
     if CHROMIUM is None or DRIVER is None:
-        pytest.skip("headless Chromium or ChromeDriver not found (Debian packages chromium, chromium-driver)")
+        # the browser tests are part of the suite: a machine without the browser fails them, unless the
+        # user opts out explicitly (ROTORSTUDY_NO_BROWSER=1, reported as a skip)
+        if os.environ.get("ROTORSTUDY_NO_BROWSER") == "1":
+            pytest.skip("ROTORSTUDY_NO_BROWSER=1: browser tests not run")
+        pytest.fail("headless Chromium or ChromeDriver not found (Debian packages chromium, "
+                    "chromium-driver); set ROTORSTUDY_NO_BROWSER=1 to skip the browser tests")
     with chromedriver_session(tmp_path_factory.mktemp("driver")) as driver:
         yield driver
 

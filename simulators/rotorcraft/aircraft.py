@@ -16,7 +16,7 @@ from typing import Any
 
 from simulators.data_file import load_yaml_mapping, validate
 from simulators.errors import InputError  # noqa: F401 - documented error of load_aircraft
-from simulators.rotorcraft.fuselage.config import parse_fuselage_interference
+from simulators.rotorcraft.fuselage.config import FuselageGeometry, parse_fuselage_interference
 from simulators.rotorcraft.schema import aircraft as schema
 from simulators.rotorcraft.units import DEG_TO_RAD, FT_TO_M, KT_TO_M_S
 
@@ -167,9 +167,13 @@ class Aircraft:
     inflow: InflowOptions
     rotor_model: str = "level1"   # "level1" (harmonic balance) or "level3" (time march, docs/rotor-level3.md)
     rotor_level3: Level3Options = Level3Options()
+    fuselage_interference: bool = False      # the panel model's inflow at the rotor (docs/fuselage.md)
+    fuselage_geometry: FuselageGeometry | None = None  # the file's ``fuselage_geometry`` (None: none)
 
     def definition(self) -> dict[str, Any]:
-        """Everything the physics depends on (for deck hashes): the dataclass minus file locations."""
+        """Everything the physics depends on (for deck hashes): the dataclass minus file locations.
+        The level-3 options enter only for the level-3 rotor and the fuselage geometry only with the
+        interference on, so the key of a level-1 deck without interference is what it always was."""
         import dataclasses
 
         data = dataclasses.asdict(self)
@@ -178,6 +182,10 @@ class Aircraft:
         if self.rotor_model == "level1":  # level-1 decks do not depend on the level-3 options
             data.pop("rotor_model")
             data.pop("rotor_level3")
+        data.pop("fuselage_interference")
+        data.pop("fuselage_geometry")
+        if self.fuselage_interference and self.fuselage_geometry is not None:
+            data["fuselage_interference"] = self.fuselage_geometry.definition()
         return data
 
 
@@ -237,7 +245,7 @@ def load_aircraft(path: str | Path) -> Aircraft:
     file = Path(path)
     document = load_yaml_mapping(file, "aircraft file")
     raw = validate(schema.AircraftFile, document.data, file, document=document)
-    parse_fuselage_interference(file, document.data, check_body=False)  # used through that package
+    fuselage = parse_fuselage_interference(file, document.data, check_body=False)
     return Aircraft(
         name=raw.name,
         source_file=file.resolve(),
@@ -258,4 +266,6 @@ def load_aircraft(path: str | Path) -> Aircraft:
         inflow=InflowOptions(**raw.inflow.model_dump()),
         rotor_model=raw.rotor_model,
         rotor_level3=Level3Options(**raw.rotor_level3.model_dump()),
+        fuselage_interference=fuselage.enabled,
+        fuselage_geometry=fuselage.geometry,
     )

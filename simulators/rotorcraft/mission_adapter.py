@@ -7,7 +7,10 @@ Configuration (``adapter.config`` of a study; relative paths from the study file
     mission: missions/police.yaml
     noise: noise/police.yaml           # optional: noise settings (file or inline mapping); needs the
                                        # noise model; then epnl_db and epnl_<area>_db are outputs
-    numerics: {time_step_s: 5, dynamic_time_step_s: 1, geodesy: wgs84, decks: true}
+    numerics: {time_step_s: 5, dynamic_time_step_s: 1, geodesy: wgs84, decks: true,
+               rotor_model: level3, fuselage_interference: true}   # the last two: the aircraft
+                                       # file's unless given (``study simulate/run --rotor``, ...)
+    fuselage_geometry: aircraft/bo105-fuselage.yaml   # optional: the body of the interference
 
 Inputs are mission parameters addressed by path: ``<element id>.<parameter>_<unit>`` (any unit of the
 parameter's quantity: ``climb1.altitude_ft`` or ``climb1.altitude_m``), ``<id>.waypoints[<i>].lat_deg``
@@ -47,8 +50,9 @@ from simulators.rotorcraft.mission.mission_file import (
     read_mission_yaml,
 )
 from simulators.rotorcraft.mission.quantities import UNITS, key_for
+from simulators.rotorcraft.model_selection import ModelChoice, select_models
 from simulators.rotorcraft.noise.settings import load_noise_settings, parse_noise_settings
-from simulators.rotorcraft.performance import PowerModel, require_mission_rotor
+from simulators.rotorcraft.performance import PowerModel
 from simulators.rotorcraft.schema.mission import MissionAdapterConfig, Numerics
 
 _BASE_OUTPUTS = {
@@ -112,13 +116,20 @@ class MissionAdapter(Adapter):
         self._raw_mission = self._mission_document.data
         parse_mission(self._raw_mission, file=mission_file, document=self._mission_document)
         aircraft = self._load_aircraft()
-        require_mission_rotor(aircraft)
         engine_path = self._engine_path(aircraft)
         self._load_engine(engine_path)
         self._noise_settings = self._load_noise_settings()
 
     def _load_aircraft(self):
-        return load_aircraft(self._path("aircraft"))
+        return self._select(load_aircraft(self._path("aircraft")))
+
+    def _select(self, aircraft):
+        """The aircraft with the study's rotor model and fuselage interference (``numerics``)."""
+        numerics = self._numerics()
+        geometry = self._path("fuselage_geometry") if self.config.get("fuselage_geometry") else None
+        choice = ModelChoice(numerics.get("rotor_model"), numerics.get("fuselage_interference"), geometry,
+                             self.source, "adapter.config.numerics.")
+        return select_models(aircraft, choice)
 
     def _engine_path(self, aircraft) -> Path:
         if self.config.get("engine") is not None:
@@ -215,7 +226,7 @@ class MissionAdapter(Adapter):
 
     def fingerprint(self) -> str:
         files = {}
-        for key in ("aircraft", "engine", "mission"):
+        for key in ("aircraft", "engine", "mission", "fuselage_geometry"):
             if self.config.get(key) is not None:
                 files[key] = _file_digest(self._path(key))
         if self.config.get("engine") is None and self.config.get("aircraft") is not None:
@@ -284,7 +295,7 @@ class MissionAdapter(Adapter):
                 raws["aircraft"]["powerplant"]["engine_file"] = str(engine_file)
                 aircraft_file = Path(tmp) / files["aircraft"].name
                 aircraft_file.write_text(yaml.safe_dump(raws["aircraft"]))
-                aircraft = self._load_aircraft_from(aircraft_file)
+                aircraft = self._select(self._load_aircraft_from(aircraft_file))
                 engine = load_engine(engine_file)
             # direct solution, no decks: a parameter set serves a few designs, and building a deck for each
             # set would cost minutes (the decks of the file's model are unchanged)

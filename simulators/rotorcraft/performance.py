@@ -2,9 +2,12 @@
 
 ``PowerModel(aircraft, decks=True).power_required(...)`` is what the mission model calls at every time
 step. With ``decks=False`` every condition is trimmed directly
-(:mod:`simulators.rotorcraft.rotor.level1.trim`); with ``decks=True`` the trims come from a cached
-performance deck (:mod:`simulators.rotorcraft.rotor.level1.rotor_deck`)
-interpolated in non-dimensional rotor terms.
+(:mod:`simulators.rotorcraft.rotor.level1.trim`, or one level-3 free-flight trim per condition for
+``rotor_model: level3``: :mod:`simulators.rotorcraft.rotor.level3.direct_trims`); with ``decks=True`` the
+trims come from a cached performance deck (:mod:`simulators.rotorcraft.rotor.level1.rotor_deck`; level 3:
+:mod:`simulators.rotorcraft.rotor.level3.performance_deck`) interpolated in non-dimensional rotor terms.
+The rotor model and the fuselage interference are the aircraft's
+(:mod:`simulators.rotorcraft.model_selection`).
 """
 
 from __future__ import annotations
@@ -35,16 +38,6 @@ def _checked(name: str, value, *, lo: float | None = None, allow_inf: bool = Fal
     return arr
 
 
-def require_mission_rotor(aircraft: Aircraft) -> None:
-    """Missions fly the level-1 rotor only: level-3 performance decks are not built yet
-    (docs/rotor-level3.md). An aircraft file asking for ``rotor_model: level3`` in a mission is an
-    :class:`InputError` naming that key, never a silent level-1 mission."""
-    if aircraft.rotor_model != "level1":
-        raise InputError(aircraft.source_file, "rotor_model",
-                         "level1 for missions (level-3 mission decks are not built yet; "
-                         "'study trim --rotor level3' trims the level-3 rotor)", got=aircraft.rotor_model)
-
-
 class PowerModel:
     """Power required and trim state of ``aircraft``; see :meth:`power_required`."""
 
@@ -55,12 +48,25 @@ class PowerModel:
 
     @property
     def deck(self):
-        """The performance deck (built or loaded from the cache on first use)."""
+        """The performance deck of the aircraft's rotor model (built or loaded from the cache on first
+        use): level 1's, or for ``rotor_model: level3`` level 1's plus the level-3 increment."""
         if self._deck is None:
-            from simulators.rotorcraft.rotor.level1.rotor_deck import RotorDeck
+            if self.aircraft.rotor_model == "level3":
+                from simulators.rotorcraft.rotor.level3.performance_deck import Level3Deck
 
-            self._deck = RotorDeck.for_aircraft(self.aircraft)
+                self._deck = Level3Deck.for_aircraft(self.aircraft)
+            else:
+                from simulators.rotorcraft.rotor.level1.rotor_deck import RotorDeck
+
+                self._deck = RotorDeck.for_aircraft(self.aircraft)
         return self._deck
+
+    def _direct(self, *conditions) -> dict[str, np.ndarray]:
+        if self.aircraft.rotor_model == "level3":
+            from simulators.rotorcraft.rotor.level3.direct_trims import level3_trim_conditions
+
+            return level3_trim_conditions(self.aircraft, *conditions)
+        return trim_conditions(self.aircraft, *conditions)
 
     def power_required(self, mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad=0.0, isa_dev_K=0.0,
                        height_agl_m=np.inf) -> dict[str, np.ndarray]:
@@ -82,7 +88,7 @@ class PowerModel:
         shape = args[0].shape
         flat = [a.ravel() for a in args]
         use_deck = self.decks and flat[0].size > 0
-        solve = self.deck.lookup if use_deck else (lambda *a: trim_conditions(self.aircraft, *a))
+        solve = self.deck.lookup if use_deck else self._direct
         chunk = _LOOKUP_CHUNK if use_deck else _CHUNK       # bounds the work arrays' memory
         parts = [solve(*(f[i:i + chunk] for f in flat)) for i in range(0, max(flat[0].size, 1), chunk)]
         out = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}

@@ -18,6 +18,7 @@ from workflows.cli_options import (
     positive_int,
     writable_results_dir,
 )
+from workflows.model_switches import add_model_switches, apply_model_switches
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -47,6 +48,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--json", action="store_true", help="print summary.json's content on stdout")
     add_results_argument(parser)
+    add_model_switches(parser)
     parser.set_defaults(func=main)
 
 
@@ -58,7 +60,7 @@ def main(args: argparse.Namespace) -> int:
     backend = parse_backend(args.backend)
     samples = positive_int(args.samples, "--samples") if args.samples is not None else None
     timeout_s = positive_float(args.timeout, "--timeout")
-    study = with_samples(load(args), samples)
+    study = with_samples(apply_model_switches(load(args), args), samples)
     folder = writable_results_dir(args, study)
     steps = [spec.name for spec in study.pipeline]
     if args.until is not None and args.until not in steps:

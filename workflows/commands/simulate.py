@@ -1,7 +1,9 @@
 """``study simulate STUDY.yaml [--set NAME=VALUE ...] [--json]``: one direct evaluation (not stored),
 by default of the baseline design. ``NAME`` is a design variable (its ties apply) or an adapter input;
 values outside the variable's bounds or outside what the adapter allows (a mission's ranges) are bad
-input (exit 2). ``--json`` prints strict JSON: a non-finite output is ``null``, listed in ``non_finite``."""
+input (exit 2). ``--json`` prints strict JSON: a non-finite output is ``null``, listed in ``non_finite``.
+A mission study takes ``--rotor level1|level3``, ``--fuselage-interference on|off`` and
+``--fuselage-geometry FILE`` (:mod:`workflows.model_switches`)."""
 
 from __future__ import annotations
 
@@ -12,6 +14,7 @@ import sys
 from simulators.errors import InputError
 from workflows.cli_options import add_study_argument, load, positive_float
 from workflows.json_output import strict_json
+from workflows.model_switches import add_model_switches, apply_model_switches
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -30,6 +33,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--json", action="store_true", help="print the outputs as one JSON object")
     parser.add_argument("--timeout", default=None, metavar="SECONDS", help="evaluation timeout")
+    add_model_switches(parser)
     parser.set_defaults(func=main)
 
 
@@ -44,7 +48,7 @@ def main(args: argparse.Namespace) -> int:
     from workflows.design_space import DesignSpace
     from workflows.evaluator import AdapterRecipe, evaluate_task
 
-    study = load(args)
+    study = apply_model_switches(load(args), args)
     space = DesignSpace.from_study(study)
     adapter = study.build_adapter()
     adapter.check()

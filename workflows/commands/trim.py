@@ -3,7 +3,9 @@ condition, or a power-required table over an airspeed range (``--airspeed-kt 0:1
 plotted (``--plot FILE.png``). Direct trims (no deck). See docs/flight-physics.md. ``--rotor level3`` (or
 ``rotor_model: level3`` in the aircraft file) trims the time-marched level-3 rotor instead and adds the flap
 harmonics; ``--loads 0.2,0.5`` adds its flap bending moments against azimuth at those stations r/R (JSON,
-``--loads-csv FILE``, ``--plot FILE.png``); see docs/rotor-level3.md. Exit codes (the same
+``--loads-csv FILE``, ``--plot FILE.png``); see docs/rotor-level3.md. ``--fuselage-interference on|off``
+(default: the aircraft file's ``fuselage_interference``) adds the fuselage panel model's inflow to either rotor, with the body of the
+file's ``fuselage_geometry`` or of ``--fuselage-geometry FILE`` (docs/fuselage.md). Exit codes (the same
 rule as ``study engine``): 0 when computed, trimmed or infeasible (the status and reason say which),
 2 for bad input."""
 
@@ -80,6 +82,10 @@ def register(sub) -> None:
                         help="plot the power-required curve (with a range) or, with --loads, the moments")
     parser.add_argument("--rotor", choices=("level1", "level3"),
                         help="rotor model (default: rotor_model of the aircraft file, else level1)")
+    parser.add_argument("--fuselage-interference", choices=("on", "off"), dest="fuselage_interference",
+                        help="the fuselage panel model's inflow at the rotor (default: the aircraft file's)")
+    parser.add_argument("--fuselage-geometry", metavar="FILE.yaml", dest="fuselage_geometry",
+                        help="a file whose fuselage_geometry section is the body of the interference")
     parser.add_argument("--loads", metavar="R1,R2,...",
                         help="level 3: flap bending moments against azimuth at these stations r/R")
     parser.add_argument("--loads-csv", metavar="FILE.csv", help="write the --loads moments as CSV")
@@ -145,8 +151,15 @@ def run(args: argparse.Namespace) -> int:
     for option, path in (("--plot", args.plot), ("--loads-csv", args.loads_csv)):
         if path:
             writable_output(path, option)
-    aircraft = load_aircraft(args.aircraft)
-    rotor = args.rotor or aircraft.rotor_model
+    from pathlib import Path
+
+    from simulators.rotorcraft.model_selection import ModelChoice, select_models
+
+    interference = None if args.fuselage_interference is None else args.fuselage_interference == "on"
+    geometry = Path(args.fuselage_geometry) if args.fuselage_geometry else None
+    aircraft = select_models(load_aircraft(args.aircraft),
+                             ModelChoice(args.rotor, interference, geometry, None, "--"))
+    rotor = aircraft.rotor_model
     if stations is not None and rotor != "level3":
         raise InputError(None, "--loads", "the level-3 rotor (--rotor level3)", got=f"--rotor {rotor}")
     loads = None
@@ -173,7 +186,9 @@ def run(args: argparse.Namespace) -> int:
         row["feasible"] = bool(out["feasible"][i])
         row["reason"] = str(out["reason"][i])
         rows.append(row)
-    header = {"aircraft": aircraft.name, "rotor_model": rotor, "fuel_flow": "engine model (direct solve)",
+    header = {"aircraft": aircraft.name, "rotor_model": rotor,
+              "fuselage_interference": aircraft.fuselage_interference,
+              "fuel_flow": "engine model (direct solve)",
               "mass_kg": args.mass_kg, "altitude_ft": args.altitude_ft,
               "climb_fpm": args.climb_fpm, "bank_deg": args.bank_deg, "isa_dev_K": args.isa_dev_K,
               "height_agl_ft": None if math.isinf(args.height_agl_ft) else args.height_agl_ft}

@@ -66,6 +66,18 @@ class FuselageGeometry:
     def mesh(self) -> PanelMesh:
         return _build_mesh(self)
 
+    def definition(self) -> dict[str, Any]:
+        """What the perturbation field depends on (for deck keys): every setting but the file's
+        location, a mesh file by the SHA-256 of its bytes."""
+        import dataclasses
+        import hashlib
+
+        data = dataclasses.asdict(self)
+        data.pop("source_file")
+        if self.mesh_file is not None:
+            data["mesh_file"] = hashlib.sha256(self.mesh_file.read_bytes()).hexdigest()
+        return data
+
     def flow(self) -> FuselageFlow:
         """The (cached) panel model of this geometry with its hub and rotor radius."""
         return _build_flow(self)
@@ -117,7 +129,7 @@ def parse_fuselage_interference(file: Path, raw: Mapping[str, Any], *, check_bod
         return FuselageInterference(False, None)
     geometry = _parse_geometry(file, section, raw.get("main_rotor") or {})
     if check_body:
-        _check_hub_and_disc(geometry)
+        check_hub_and_disc(geometry)
     return FuselageInterference(enabled, geometry)
 
 
@@ -226,7 +238,7 @@ def _build_flow(g: FuselageGeometry) -> FuselageFlow:
     return FuselageFlow(g.mesh(), np.asarray(g.hub_position_m), g.rotor_radius_m, g.solution)
 
 
-def _check_hub_and_disc(g: FuselageGeometry) -> None:
+def check_hub_and_disc(g: FuselageGeometry) -> None:
     """The hub and a ring of disc points (body level, 0.3 R to R) must lie outside the body."""
     mesh = g.mesh()
     key = f"{SECTION}.hub_position_m"

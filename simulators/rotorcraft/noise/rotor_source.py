@@ -50,6 +50,7 @@ edges, main/tail-rotor interaction, engine noise, Doppler frequency shift at the
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import math
 from pathlib import Path
@@ -113,7 +114,8 @@ def source_database(aircraft, options) -> HemisphereDatabase:
     definition = {
         "version": SOURCE_MODEL_VERSION,
         "model": model_fingerprint(),
-        "aircraft": aircraft.definition(),
+        # the source trims are level 1's whatever rotor the mission flies (docs/noise.md)
+        "aircraft": dataclasses.replace(aircraft, rotor_model="level1").definition(),
         "airspeeds_kt": list(options.airspeeds_kt),
         "flight_path_angles_deg": list(options.flight_path_angles_deg),
         "r0": REFERENCE_RADIUS_M,

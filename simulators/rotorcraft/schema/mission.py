@@ -151,13 +151,18 @@ class Numerics(Schema):
     dynamic_time_step_s: real(0.05, 60.0) = 1.0
     geodesy: Literal[tuple(GEODESY_MODELS)] = "wgs84"  # type: ignore[valid-type]
     decks: Annotated[bool, Field(strict=True)] = True
+    # the study's choice over the aircraft file's (None: the file's); simulators.rotorcraft.model_selection
+    rotor_model: Literal["level1", "level3"] | None = None
+    fuselage_interference: Annotated[bool, Field(strict=True)] | None = None
 
 
 class MissionAdapterConfig(Schema):
-    """``adapter.config`` of the ``rotorcraft-mission`` adapter (paths relative to the study file)."""
+    """``adapter.config`` of the ``rotorcraft-mission`` adapter (paths relative to the study file);
+    ``fuselage_geometry`` names a file whose ``fuselage_geometry`` section replaces the aircraft file's."""
 
     aircraft: Text
     engine: Text | None = None
+    fuselage_geometry: Text | None = None
     mission: Text
     noise: Text | dict[str, Any] | None = None
     numerics: Numerics | None = None

@@ -28,6 +28,7 @@ import numpy as np
 from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.atmosphere import isa
 from simulators.rotorcraft.deck_cache import cached_deck
+from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
 from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
 from simulators.rotorcraft.rotor.level1.deck_spline import AxisSpline, spline_coefficients
 from simulators.rotorcraft.rotor.level1.inflow import (
@@ -124,42 +125,57 @@ def ground_deck_axes(aircraft: Aircraft) -> dict[str, np.ndarray]:
     }
 
 
-def build_deck(aircraft: Aircraft, axes: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Trim every grid point (batched Newton) and tabulate the non-dimensional results."""
+def node_condition(aircraft: Aircraft, cw, mu, lc, mtip, kg) -> _Condition:
+    """The physical condition of deck nodes (arrays of the four similarity parameters and the
+    ground-effect factor) at the deck's reference density."""
+    vt, area = aircraft.main_rotor.tip_speed_m_s, aircraft.main_rotor.area_m2
+    rho = float(isa(REFERENCE_ALTITUDE_M).density_kg_m3)
+    m = np.size(cw)
+    return _Condition(density=np.full(m, rho), sound=vt / mtip, airspeed=mu * vt, climb=lc * vt,
+                      weight=cw * rho * area * vt * vt, ground=kg)
+
+
+def table_columns(aircraft: Aircraft, raw: dict[str, np.ndarray], converged, c: _Condition, cw, mu,
+                  lc) -> np.ndarray:
+    """The tabulated rows (N, len(KEYS)) of trimmed outputs ``raw`` (the keys of ``raw_outputs``) at deck
+    nodes ``c`` (:func:`node_condition` of ``cw, mu, lc``): non-dimensional, the main-rotor power as its
+    difference from the momentum estimate."""
     mr = aircraft.main_rotor
     vt, area = mr.tip_speed_m_s, mr.area_m2
+    rho = c.density
+    cols = []
+    for key in KEYS:
+        if key == "main_rotor_power_W":
+            estimate = momentum_power_coefficient(aircraft, cw, mu, lc, c.ground)
+            cols.append(raw[key] / (rho * area * vt**3) - estimate)
+        elif key == "tail_rotor_power_W":
+            cols.append(raw[key] / np.maximum(np.abs(raw["main_rotor_power_W"]), 1.0))
+        elif key in _FORCE_KEYS:
+            cols.append(raw[key] / (rho * area * vt * vt))
+        elif key == "advancing_tip_mach_ratio":
+            cols.append(raw["advancing_tip_mach"] * c.sound / vt)
+        elif key == "converged":
+            cols.append(np.asarray(converged, dtype=float))
+        else:
+            cols.append(raw[key])
+    return np.stack(cols, axis=1)
+
+
+def build_deck(aircraft: Aircraft, axes: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Trim every grid point (batched Newton) and tabulate the non-dimensional results."""
     names = list(axes)
     mesh = np.meshgrid(*(axes[k] for k in names), indexing="ij")
     flat = {k: m.ravel() for k, m in zip(names, mesh, strict=True)}
     n = flat["cw"].size
     kg = flat.get("kg", np.ones(n))
-    rho = float(isa(REFERENCE_ALTITUDE_M).density_kg_m3)
-    grid = rotor_grid(mr)
+    grid = aircraft_grid(aircraft)
     table = np.zeros((n, len(KEYS)))
     for start in range(0, n, _CHUNK):
         s = slice(start, start + _CHUNK)
         cw, mu, lc, mtip = (flat[k][s] for k in ("cw", "mu", "lc", "mtip"))
-        m = cw.size
-        c = _Condition(density=np.full(m, rho), sound=vt / mtip, airspeed=mu * vt, climb=lc * vt,
-                       weight=cw * rho * area * vt * vt, ground=kg[s])
+        c = node_condition(aircraft, cw, mu, lc, mtip, kg[s])
         x, converged, _ = solve(aircraft, c, grid=grid)
-        raw = raw_outputs(aircraft, grid, x, c)
-        cols = []
-        for key in KEYS:
-            if key == "main_rotor_power_W":
-                estimate = momentum_power_coefficient(aircraft, cw, mu, lc, kg[s])
-                cols.append(raw[key] / (rho * area * vt**3) - estimate)
-            elif key == "tail_rotor_power_W":
-                cols.append(raw[key] / np.maximum(np.abs(raw["main_rotor_power_W"]), 1.0))
-            elif key in _FORCE_KEYS:
-                cols.append(raw[key] / (rho * area * vt * vt))
-            elif key == "advancing_tip_mach_ratio":
-                cols.append(raw["advancing_tip_mach"] * c.sound / vt)
-            elif key == "converged":
-                cols.append(converged.astype(float))
-            else:
-                cols.append(raw[key])
-        table[s] = np.stack(cols, axis=1)
+        table[s] = table_columns(aircraft, raw_outputs(aircraft, grid, x, c), converged, c, cw, mu, lc)
     table = np.where(np.isfinite(table), table, 0.0)
     shape = tuple(axes[k].size for k in names)
     return {**{f"axis_{k}": v for k, v in axes.items()}, "table": table.reshape(*shape, len(KEYS))}
@@ -256,6 +272,14 @@ class RotorDeck:
                                               lambda: build_deck(ac, ground_deck_axes(ac))))
         return self._ground
 
+    def _corrected(self, rows: np.ndarray, inside: np.ndarray, values: dict) -> tuple[np.ndarray, np.ndarray]:
+        """The interpolated rows as they are (the level-3 deck adds its increment here)."""
+        return rows, inside
+
+    def _direct(self, *conditions) -> dict[str, np.ndarray]:
+        """Direct trims of the conditions the deck does not cover."""
+        return trim_conditions(self.aircraft, *conditions)
+
     def lookup(self, mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m):
         """The ``PowerModel.power_required`` dictionary for 1-D arrays of conditions."""
         ac = self.aircraft
@@ -272,6 +296,7 @@ class RotorDeck:
             g_rows, g_inside = self.ground.interpolate(**{k: v[in_ground] for k, v in values.items()})
             rows[in_ground] = g_rows
             inside[in_ground] = g_inside
+        rows, inside = self._corrected(rows, inside, values)
         col = {key: rows[:, i] for i, key in enumerate(KEYS)}
         covered = (inside & (col["converged"] > 1 - 1e-9) & (np.abs(bank_rad) <= MAX_BANK_RAD)
                    & (altitude_m <= ALTITUDE_RANGE_M[1]))
@@ -300,7 +325,7 @@ class RotorDeck:
         direct = np.flatnonzero(~covered)
         self.last_direct = direct.size
         if direct.size:
-            exact = trim_conditions(ac, *(np.asarray(a)[direct] for a in (
+            exact = self._direct(*(np.asarray(a)[direct] for a in (
                 mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m)))
             for key in out:
                 out[key][direct] = exact[key]

@@ -24,7 +24,8 @@ import numpy as np
 from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.airframe import fin_force, fuselage_force, horizontal_stabiliser_force
 from simulators.rotorcraft.atmosphere import CEILING_M, isa
-from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid, main_rotor_loads, rotor_grid
+from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
+from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid, main_rotor_loads
 from simulators.rotorcraft.rotor.level1.inflow import (
     ground_effect_factor,
     in_vortex_ring_state,
@@ -313,7 +314,7 @@ def solve(aircraft: Aircraft, c: _Condition, *, grid: RotorGrid | None = None, x
     Broyden's ("good") rank-one updates of its inverse while the residual norm falls, a fresh Jacobian
     and a halved step where it does not (Dennis & Schnabel 1996, ch. 8). Steps are limited per unknown.
     Returns (state, converged, iterations)."""
-    grid = grid or rotor_grid(aircraft.main_rotor)
+    grid = grid or aircraft_grid(aircraft)
     max_iterations = _MAX_ITERATIONS if max_iterations is None else max_iterations
     x = initial_state(aircraft, c) if x0 is None else x0.copy()
     n = x.shape[0]
@@ -373,7 +374,7 @@ def trim_conditions(aircraft: Aircraft, mass_kg, airspeed_m_s, climb_rate_m_s, a
     mass_kg = np.asarray(mass_kg, dtype=float)
     c, reason = physical_condition(aircraft, mass_kg, *(np.asarray(a, dtype=float) for a in (
         airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m)))
-    grid = grid or rotor_grid(aircraft.main_rotor)
+    grid = grid or aircraft_grid(aircraft)
     x, converged, iterations = solve(aircraft, c, grid=grid)
     bank = np.asarray(bank_rad, dtype=float) * np.ones(x.shape[0])
     return assemble(aircraft, grid, x, c, converged, reason, bank, iterations)

@@ -2,7 +2,9 @@
 blade stations on level 1's quadrature (:func:`simulators.rotorcraft.rotor.level1.blade_element.rotor_grid`),
 quasi-steady level-1 sections, and either the rigid level-1 flap mode (``flap_modes: 0``) or the lowest
 chapter-3 elastic flap modes of the file's ``blade_structure`` (:mod:`simulators.rotorcraft.modal`) with
-their root moments and the modal-curvature moment coefficients (:mod:`.bending_moments`).
+their root moments and the modal-curvature moment coefficients (:mod:`.bending_moments`). With the
+fuselage interference on, the grid carries the panel model's inflow at the stations (the march adds it,
+:mod:`.free_flight_inflow`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ import numpy as np
 
 from simulators.errors import InputError
 from simulators.rotorcraft.aircraft import Aircraft
-from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid, rotor_grid
+from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
+from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid
 
 from .flap_modes import elastic_flap_modes, rigid_flap_mode
 from .rotor_march import RotorModel, rotor_model
@@ -33,7 +36,7 @@ class AircraftRotor:
 def aircraft_rotor(aircraft: Aircraft) -> AircraftRotor:
     opts = aircraft.rotor_level3
     mr = aircraft.main_rotor
-    grid = rotor_grid(mr, n_radial=opts.radial_stations, n_azimuth=opts.steps_per_rev)
+    grid = aircraft_grid(aircraft, n_radial=opts.radial_stations, n_azimuth=opts.steps_per_rev)
     if opts.flap_modes == 0:
         modes, solution, blade = rigid_flap_mode(mr, grid.r), None, None
     else:

@@ -12,7 +12,9 @@ level-1 inflow for the level-3 thrust and flapping. The main rotor's thrust is s
 lift of every blade at the instant, its tip-path-plane tilt from the multi-blade transform of the blade
 flap angles (``beta_1c = 2/N sum beta_b cos psi_b``; needs three or more blades). The tail rotor is the
 level-1 closed-form rotor (:mod:`simulators.rotorcraft.rotor.level1.tail_rotor`: rigid, untwisted,
-steady aerofoil data) at its fixed collective.
+steady aerofoil data) at its fixed collective. With the fuselage interference on, the panel model's
+disc-normal perturbation (:mod:`simulators.rotorcraft.fuselage.level1`, Goulos 2012 sec. 5.2.2: superposed
+on the rotor inflow) is added at every element; the momentum inflow itself is unchanged.
 """
 
 from __future__ import annotations
@@ -83,12 +85,23 @@ class FreeFlightInflow:
     tail_lambda_inf: float
     speed_ratio: float
     seed: tuple[float, float] = (0.03, 0.05)
+    fuselage: np.ndarray | None = None  # fuselage inflow (n_r, n_psi) on a uniform azimuth grid, or None
 
     def initial(self) -> np.ndarray:
         return np.array(self.seed, dtype=float)
 
     def at(self, states, r, psi_b) -> np.ndarray:
-        return np.full((np.size(psi_b), np.size(r)), states[0])
+        """Inflow at the elements (n_blades, n_r): the uniform induced inflow plus, with the fuselage
+        interference, the body's perturbation at each blade's azimuth (periodic linear interpolation
+        of the table, exact at its nodes)."""
+        lam = np.full((np.size(psi_b), np.size(r)), states[0])
+        if self.fuselage is None:
+            return lam
+        n_psi = self.fuselage.shape[1]
+        pos = np.mod(np.asarray(psi_b, dtype=float), 2.0 * pi) * n_psi / (2.0 * pi)
+        lo = np.floor(pos).astype(int) % n_psi
+        frac = (pos - np.floor(pos))[:, None]
+        return lam + (1.0 - frac) * self.fuselage[:, lo].T + frac * self.fuselage[:, (lo + 1) % n_psi].T
 
     def main_target(self, thrust_N: float, beta1c: float, beta1s: float) -> tuple[float, float]:
         """Momentum induced inflow and the free-stream inflow through the tip-path plane."""

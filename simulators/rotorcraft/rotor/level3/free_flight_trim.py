@@ -63,19 +63,23 @@ class _Problem:
     """The residual of the six trim equations at one flight condition."""
 
     def __init__(self, aircraft: Aircraft, model: RotorModel, c, steps_per_rev: int, periodicity: float,
-                 max_revs: int):
+                 max_revs: int, fuselage=None):
         self.aircraft, self.model, self.c = aircraft, model, c
         self.steps, self.periodicity, self.max_revs = steps_per_rev, periodicity, max_revs
+        self.fuselage = fuselage  # the grid's Level1Interference (its stations are the model's) or None
         self.marches = 0
 
     def inflow_model(self, x, flow, seed) -> FreeFlightInflow:
         mr, tr = self.aircraft.main_rotor, self.aircraft.tail_rotor
         vtt = tr.tip_speed_m_s
+        extra = None
+        if self.fuselage is not None:
+            extra = self.fuselage.lambda_extra(flow.u, flow.v, flow.w, mr.tip_speed_m_s)[0]
         return FreeFlightInflow(
             mr.tip_speed_m_s, mr.radius_m, mr.area_m2, float(self.c.density[0]), mr.induced_power_factor,
             float(self.c.ground[0]), flow.mu_x, flow.mu_y, flow.mu_z, self.model.r, self.model.weight,
             self.model.modes, tr, float(x[3]), float(np.hypot(flow.u, flow.w) / vtt), flow.v / vtt,
-            tr.omega_rad_s / mr.omega_rad_s, seed)
+            tr.omega_rad_s / mr.omega_rad_s, seed, extra)
 
     def evaluate(self, x: np.ndarray, state: MarchState, seed) -> Evaluation:
         ac, c = self.aircraft, self.c
@@ -120,12 +124,22 @@ def free_flight_trim(aircraft: Aircraft, model: RotorModel, condition: level1.Fl
     arrays = [np.atleast_1d(np.asarray(getattr(condition, k), dtype=float)) for k in (
         "mass_kg", "airspeed_m_s", "climb_rate_m_s", "altitude_m", "bank_rad", "isa_dev_K", "height_agl_m")]
     c, _ = level1.physical_condition(aircraft, *arrays)
+    return trim_physical(aircraft, model, c, grid, steps_per_rev=steps_per_rev, tolerance=tolerance,
+                         periodicity=periodicity, max_iterations=max_iterations, max_revs=max_revs,
+                         start=start)
+
+
+def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, steps_per_rev: int = 72,
+                  tolerance: float = 2e-6, periodicity: float = 1e-6, max_iterations: int = 20,
+                  max_revs: int = 60, start: np.ndarray | None = None) -> FreeFlightSolution:
+    """:func:`free_flight_trim` at a physical condition ``c`` of one point (level 1's ``_Condition``:
+    density, speed of sound, speeds, apparent weight, ground-effect factor), e.g. a deck node."""
     x1_all, converged, _ = level1.solve(aircraft, c, grid=grid)
     if not converged[0]:
         raise TrimError("the level-1 trim used as the starting point did not converge")
     x1 = x1_all[0]
     jac = reduced_level1_jacobian(aircraft, grid, x1, c)
-    problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs)
+    problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage)
     x_start = x1[:N_TRIM].copy() if start is None else np.asarray(start, dtype=float).copy()
     ev = problem.evaluate(x_start, initial_state(model), (x1[9], x1[10]))
     for it in range(1, max_iterations + 1):

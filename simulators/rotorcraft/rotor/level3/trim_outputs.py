@@ -50,7 +50,7 @@ def trim_level3(aircraft: Aircraft, rotor: AircraftRotor, condition: level1.Flig
     arrays = [np.atleast_1d(np.asarray(getattr(condition, k), dtype=float)) for k in (
         "mass_kg", "airspeed_m_s", "climb_rate_m_s", "altitude_m", "bank_rad", "isa_dev_K", "height_agl_m")]
     c, reason = level1.physical_condition(aircraft, *arrays)
-    raw = _raw(aircraft, sol, c, rotor.grid)
+    raw = level1_style_raw(aircraft, sol, c, rotor.grid)
     out = level1.finish(aircraft, raw, reason, np.array([True]), arrays[4], np.array([sol.iterations]))
     out = {k: v[0] for k, v in out.items()}
     res = sol.evaluation.result
@@ -60,7 +60,8 @@ def trim_level3(aircraft: Aircraft, rotor: AircraftRotor, condition: level1.Flig
     return out, sol
 
 
-def _raw(aircraft: Aircraft, sol: FreeFlightSolution, c, grid) -> dict[str, np.ndarray]:
+def level1_style_raw(aircraft: Aircraft, sol: FreeFlightSolution, c, grid) -> dict[str, np.ndarray]:
+    """The keys of level 1's ``raw_outputs`` from a level-3 solution at the one-point condition ``c``."""
     mr = aircraft.main_rotor
     ev, x = sol.evaluation, sol.x
     res, hub = ev.result, ev.hub
@@ -77,7 +78,9 @@ def _raw(aircraft: Aircraft, sol: FreeFlightSolution, c, grid) -> dict[str, np.n
                              beta0=one(res.beta0_rad), beta1c=one(res.beta1c_rad),
                              beta1s=one(res.beta1s_rad), lambda_i=one(lam_i), mu_x=one(flow.mu_x),
                              mu_y=one(flow.mu_y), mu_z=one(flow.mu_z),
-                             density_kg_m3=c.density, speed_of_sound_m_s=c.sound)
+                             density_kg_m3=c.density, speed_of_sound_m_s=c.sound,
+                             lambda_extra=None if grid.fuselage is None else grid.fuselage.lambda_extra(
+                                 flow.u, flow.v, flow.w, vt))
     raw = dict(main_rotor_power_W=one(res.power_W), tail_rotor_power_W=one(ev.tail_power_W),
                main_rotor_thrust_N=one(hub.thrust_N), tail_rotor_thrust_N=one(ev.tail_thrust_N),
                tpp_aoa_rad=level1.tpp_angle_of_attack(one(lam_inf), vt, one(speed)), advance_ratio=one(mu),

@@ -1,0 +1,59 @@
+"""The rotor model and the fuselage interference an evaluation flies, from three levels of settings:
+the aircraft file (``rotor_model``, ``fuselage_interference``, ``fuselage_geometry``), a study
+(``adapter.config.numerics.rotor_model`` / ``.fuselage_interference``, ``adapter.config.fuselage_geometry``)
+and a command (``--rotor``, ``--fuselage-interference``, ``--fuselage-geometry``). A setting given at a
+later level replaces the earlier one; ``None`` keeps it (docs/fuselage.md, docs/rotor-level3.md).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from simulators.errors import InputError
+from simulators.rotorcraft.aircraft import Aircraft
+from simulators.rotorcraft.fuselage.config import SECTION, check_hub_and_disc, load_fuselage_interference
+
+ROTOR_MODELS = ("level1", "level3")
+
+
+@dataclasses.dataclass(frozen=True)
+class ModelChoice:
+    """One level's settings (``None``: not given at this level). ``fuselage_geometry_file`` names a
+    file whose ``fuselage_geometry`` section replaces the aircraft file's; ``source``/``prefix`` name
+    where the settings came from for error messages (a study file and ``adapter.config.numerics.``, or
+    None and ``--`` for a command line)."""
+
+    rotor_model: str | None = None
+    fuselage_interference: bool | None = None
+    fuselage_geometry_file: Path | None = None
+    source: Path | None = None
+    prefix: str = ""
+
+
+def select_models(aircraft: Aircraft, *choices: ModelChoice) -> Aircraft:
+    """``aircraft`` with the choices applied in order (later ones win). Switching the interference on
+    needs a fuselage geometry (the aircraft file's or a named file's): else an :class:`InputError` naming
+    the key; the hub and disc are checked clear of the body when the interference is on."""
+    rotor, enabled = aircraft.rotor_model, aircraft.fuselage_interference
+    geometry = aircraft.fuselage_geometry
+    for choice in choices:
+        if choice.rotor_model is not None:
+            if choice.rotor_model not in ROTOR_MODELS:
+                raise InputError(choice.source, f"{choice.prefix}rotor_model", " | ".join(ROTOR_MODELS),
+                                 got=choice.rotor_model)
+            rotor = choice.rotor_model
+        if choice.fuselage_interference is not None:
+            enabled = choice.fuselage_interference
+        if choice.fuselage_geometry_file is not None:
+            geometry = load_fuselage_interference(choice.fuselage_geometry_file).geometry
+            if geometry is None:
+                raise InputError(choice.fuselage_geometry_file, SECTION,
+                                 "a fuselage_geometry section (the file is named as the fuselage geometry)")
+    if enabled:
+        if geometry is None:
+            raise InputError(aircraft.source_file, SECTION,
+                             "a fuselage_geometry section (the fuselage interference is switched on)")
+        check_hub_and_disc(geometry)
+    return dataclasses.replace(aircraft, rotor_model=rotor, fuselage_interference=bool(enabled),
+                               fuselage_geometry=geometry)

@@ -1,0 +1,59 @@
+"""Direct level-3 free-flight trims of 1-D arrays of flight conditions, returned as level 1's
+:func:`simulators.rotorcraft.rotor.level1.trim.trim_conditions` returns them (the same keys, limit checks
+and reasons through level 1's ``finish``; never a NaN). A condition at which the level-3 trim does not
+converge is infeasible with the reason; its outputs are level 1's trim there (finite numbers, flagged).
+Each condition is one time-marched trim (about a second of CPU): this is what the level-3 deck falls
+back to outside its table, and what ``PowerModel(decks=False)`` does for ``rotor_model: level3``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from simulators.rotorcraft.aircraft import Aircraft
+from simulators.rotorcraft.rotor.level1 import trim as level1
+
+from .aircraft_rotor import AircraftRotor, aircraft_rotor
+from .free_flight_trim import TrimError, trim_physical
+from .trim_outputs import level1_style_raw
+
+
+def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c) -> tuple[dict[str, np.ndarray], np.ndarray, list]:
+    """Level-3 trims at every point of the physical conditions ``c`` (level 1's ``_Condition``):
+    ``(raw, converged, errors)`` with ``raw`` the keys of level 1's ``raw_outputs`` (level 1's trim
+    where level 3 failed) and ``errors`` the failure text per point ('' where converged)."""
+    n = c.weight.size
+    rows, converged, errors = [], np.zeros(n, dtype=bool), []
+    for i in range(n):
+        ci = c.take(np.array([i]))
+        try:
+            sol = trim_physical(aircraft, rotor.model, ci, rotor.grid, steps_per_rev=rotor.steps_per_rev)
+        except TrimError as error:
+            x, _, _ = level1.solve(aircraft, ci, grid=rotor.grid)
+            rows.append(level1.raw_outputs(aircraft, rotor.grid, x, ci))
+            errors.append(str(error))
+            continue
+        rows.append(level1_style_raw(aircraft, sol, ci, rotor.grid))
+        converged[i] = True
+        errors.append("")
+    raw = {k: np.concatenate([np.atleast_1d(r[k]) for r in rows]) for k in rows[0]} if rows else {}
+    return raw, converged, errors
+
+
+def level3_trim_conditions(aircraft: Aircraft, mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad,
+                           isa_dev_K, height_agl_m) -> dict[str, np.ndarray]:
+    """The output dict of ``PowerModel.power_required`` from level-3 trims (module docstring)."""
+    args = [np.atleast_1d(np.asarray(a, dtype=float)) for a in (
+        mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m)]
+    args = [a.ravel() for a in np.broadcast_arrays(*args)]
+    c, reason = level1.physical_condition(aircraft, *args)
+    if c.weight.size == 0:
+        return level1.trim_conditions(aircraft, *args)
+    raw, converged, errors = trim_nodes(aircraft, aircraft_rotor(aircraft), c)
+    reason = reason.copy()
+    for i, text in enumerate(errors):
+        if text and reason[i] == "":
+            reason[i] = f"level-3 trim did not converge ({text})"
+    out = level1.finish(aircraft, raw, reason, np.ones(c.weight.size, dtype=bool), args[4],
+                        np.zeros(c.weight.size))
+    return out

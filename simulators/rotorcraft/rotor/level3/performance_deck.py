@@ -1,0 +1,182 @@
+"""Performance deck of the level-3 rotorcraft (``rotor_model: level3``): the level-1 deck of the same
+aircraft (:mod:`simulators.rotorcraft.rotor.level1.rotor_deck`) plus a tabulated level-3 increment.
+
+The increment ``level-3 row - level-1 row`` (the level-1 deck's non-dimensional columns: power
+coefficient less its momentum estimate, force coefficients, controls, attitudes, flapping, inflow) is
+trimmed at a coarse subset of the level-1 deck's nodes (:data:`CORRECTION_NODES` per axis, both ends of
+every axis kept) with the aircraft file's level-3 options, and interpolated by the same tensor-product
+quadratic B-splines. The level-1 spline passes through its nodes and the increment's spline through
+its own, so at a coarse node the deck returns the level-3 trim itself; between nodes the fine level-1
+table carries the strongly curved part (induced power at low speed, descent) and the coarse table only
+the smooth difference between the two rotors. An axis given one node holds the increment constant
+along it. Out of ground effect the increment is trimmed as tabulated; in ground effect the free-air
+increment is added to the level-1 ground deck (the level-3 march uses level 1's momentum inflow with the
+same ground-effect factor, :mod:`.free_flight_inflow`).
+
+Nodes where the level-3 trim does not converge are marked unconverged, as in the level-1 deck: a look-up
+whose stencil touches one is trimmed directly (:mod:`.direct_trims`: level 3, infeasible with the reason
+if it fails again; never a NaN). The nodes are trimmed in a process pool (``jobs`` processes, 2 by
+default) with a progress bar on stderr; the deck is cached (:mod:`simulators.rotorcraft.deck_cache`)
+under a key of the level-1 deck's definition (rotor model, level-3 options and fuselage-interference
+settings included), the level-3 source and the coarse grid, and built by one process at a time.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import fcntl
+import hashlib
+import multiprocessing
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from simulators.rotorcraft.aircraft import Aircraft
+from simulators.rotorcraft.deck_cache import cache_dir, cached_deck, definition_hash
+from simulators.rotorcraft.rotor.level1 import rotor_deck as level1_deck
+
+from .aircraft_rotor import aircraft_rotor
+from .direct_trims import level3_trim_conditions, trim_nodes
+
+DECK_VERSION = "level3-deck-1"
+#: nodes of the increment per axis (a subset of the level-1 deck's axis, both ends kept)
+CORRECTION_NODES = {"cw": 4, "mu": 8, "lc": 4, "mtip": 2}
+DEFAULT_JOBS = 2
+_SOURCES = ("aircraft_rotor.py", "direct_trims.py", "flap_modes.py", "free_flight_balance.py",
+            "free_flight_inflow.py", "free_flight_trim.py", "inflow_models.py", "modal_integrator.py",
+            "performance_deck.py", "quasi_steady_section.py", "rotor_march.py", "section_models.py",
+            "trim_outputs.py", "wind_tunnel_trim.py")
+
+
+def level1_view(aircraft: Aircraft) -> Aircraft:
+    """The same aircraft flown with the level-1 rotor (whose deck the level-3 deck corrects)."""
+    return dataclasses.replace(aircraft, rotor_model="level1")
+
+
+def correction_indices(axes: dict[str, np.ndarray], counts: dict[str, int] | None = None) -> dict:
+    """Indices into each level-1 axis of the increment's nodes: ``counts[axis]`` nodes spread evenly
+    over the axis' index range (ends included; 1 node: the axis' middle)."""
+    counts = CORRECTION_NODES if counts is None else counts
+    out = {}
+    for name, values in axes.items():
+        n = min(int(counts[name]), values.size)
+        out[name] = (np.array([values.size // 2]) if n == 1
+                     else np.unique(np.round(np.linspace(0, values.size - 1, n)).astype(int)))
+    return out
+
+
+def _fingerprint() -> str:
+    here = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for name in _SOURCES:
+        digest.update((here / name).read_bytes())
+    return digest.hexdigest()[:16]
+
+
+@lru_cache(maxsize=4)
+def _worker_rotor(aircraft: Aircraft):
+    return aircraft_rotor(aircraft)
+
+
+def _trim_node_rows(aircraft: Aircraft, cw, mu, lc, mtip) -> tuple[np.ndarray, list]:
+    """Level-3 table rows (N, len(KEYS)) at free-air nodes and the failure texts."""
+    cw, mu, lc, mtip = (np.atleast_1d(np.asarray(a, dtype=float)) for a in (cw, mu, lc, mtip))
+    c = level1_deck.node_condition(aircraft, cw, mu, lc, mtip, np.ones(cw.size))
+    raw, converged, errors = trim_nodes(aircraft, _worker_rotor(aircraft), c)
+    rows = level1_deck.table_columns(aircraft, raw, converged, c, cw, mu, lc)
+    return np.where(np.isfinite(rows), rows, 0.0), errors
+
+
+def _progress(total: int, desc: str):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="trim", mininterval=2.0, leave=False)
+
+
+def build_increment(aircraft: Aircraft, level1_table: dict[str, np.ndarray], indices: dict[str, np.ndarray],
+                    jobs: int = DEFAULT_JOBS) -> dict[str, np.ndarray]:
+    """Trim the level-3 rotor at the nodes ``indices`` of the level-1 free-air deck ``level1_table`` (its
+    cached arrays) and tabulate level 3 minus level 1 there (axes of one node are dropped: constant)."""
+    names = ("cw", "mu", "lc", "mtip")
+    axes = {k: level1_table[f"axis_{k}"][indices[k]] for k in names}
+    mesh = np.meshgrid(*(axes[k] for k in names), indexing="ij")
+    flat = [m.ravel() for m in mesh]
+    idx = np.meshgrid(*(indices[k] for k in names), indexing="ij")
+    base = level1_table["table"][tuple(i.ravel() for i in idx)]
+    n = flat[0].size
+    rows = np.zeros((n, base.shape[1]))
+    failed = 0
+    jobs = max(1, min(int(jobs), n, os.cpu_count() or 1))
+    with _progress(n, f"level-3 deck ({jobs} processes)") as bar:
+        if jobs == 1:
+            for i in range(n):
+                rows[i], errors = _trim_node_rows(aircraft, *(f[i] for f in flat))
+                failed += bool(errors[0])
+                bar.update()
+        else:
+            context = multiprocessing.get_context("spawn")  # independent of any pool we run inside
+            with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+                futures = {pool.submit(_trim_node_rows, aircraft, *(f[i] for f in flat)): i for i in range(n)}
+                for future in as_completed(futures):
+                    row, errors = future.result()
+                    rows[futures[future]] = row[0]
+                    failed += bool(errors[0])
+                    bar.update()
+                    bar.set_postfix(unconverged=failed)
+    keys = level1_deck.KEYS
+    conv = keys.index("converged")
+    increment = rows - base
+    increment[:, conv] = rows[:, conv] * base[:, conv]      # converged where both rotors trimmed
+    shape = tuple(axes[k].size for k in names)
+    kept = [k for k in names if axes[k].size > 1]
+    table = increment.reshape(*shape, len(keys))
+    table = table.reshape(tuple(axes[k].size for k in kept) + (len(keys),))
+    return {**{f"axis_{k}": axes[k] for k in kept}, "table": table}
+
+
+def _locked(kind: str, definition: dict, build):
+    """:func:`cached_deck` with an exclusive lock while building: the workers of a study that all
+    need the deck wait for one build instead of each building it."""
+    path = cache_dir() / f"{kind}-{definition_hash(definition)}.npz"
+    if path.exists():
+        return cached_deck(kind, definition, build)
+    with open(path.with_suffix(".lock"), "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        return cached_deck(kind, definition, build)
+
+
+class Level3Deck(level1_deck.RotorDeck):
+    """The level-1 deck of the aircraft's level-1 view plus the level-3 increment (module docstring);
+    the look-up of ``PowerModel.power_required`` for ``rotor_model: level3``."""
+
+    def __init__(self, aircraft: Aircraft, level1_data: dict, increment: dict) -> None:
+        super().__init__(level1_view(aircraft), level1_data)
+        self.level3_aircraft = aircraft
+        self.increment = level1_deck._Table(increment)
+
+    @classmethod
+    def for_aircraft(cls, aircraft: Aircraft, jobs: int = DEFAULT_JOBS,
+                     counts: dict[str, int] | None = None) -> Level3Deck:
+        view = level1_view(aircraft)
+        definition = level1_deck._definition(view, "free-air")
+        data = cached_deck("rotor", definition,
+                           lambda: level1_deck.build_deck(view, level1_deck.deck_axes(view)))
+        indices = correction_indices({k: data[f"axis_{k}"] for k in ("cw", "mu", "lc", "mtip")}, counts)
+        key = {"version": DECK_VERSION, "level3": _fingerprint(), "level1_deck": definition,
+               "aircraft": aircraft.definition(), "nodes": {k: v.tolist() for k, v in indices.items()}}
+        increment = _locked("rotor-level3", key, lambda: build_increment(aircraft, data, indices, jobs))
+        return cls(aircraft, data, increment)
+
+    def _corrected(self, rows, inside, values):
+        names = self.increment.names
+        extra, _ = self.increment.interpolate(**{k: values[k] for k in names})
+        conv = level1_deck.KEYS.index("converged")
+        out = rows + extra
+        out[:, conv] = np.minimum(rows[:, conv], extra[:, conv])
+        return out, inside
+
+    def _direct(self, *conditions):
+        return level3_trim_conditions(self.level3_aircraft, *conditions)

@@ -4,10 +4,10 @@ plotted (``--plot FILE.png``). Direct trims (no deck). See docs/flight-physics.m
 ``rotor_model: level3`` in the aircraft file) trims the time-marched level-3 rotor instead and adds the flap
 harmonics; ``--loads 0.2,0.5`` adds its flap bending moments against azimuth at those stations r/R (JSON,
 ``--loads-csv FILE``, ``--plot FILE.png``); see docs/rotor-level3.md. ``--fuselage-interference on|off``
-(default: the aircraft file's ``fuselage_interference``) adds the fuselage panel model's inflow to either rotor, with the body of the
-file's ``fuselage_geometry`` or of ``--fuselage-geometry FILE`` (docs/fuselage.md). Exit codes (the same
-rule as ``study engine``): 0 when computed, trimmed or infeasible (the status and reason say which),
-2 for bad input."""
+(default: the aircraft file's ``fuselage_interference``) adds the fuselage panel model's inflow to
+either rotor, with the body of the file's ``fuselage_geometry`` or of ``--fuselage-geometry FILE``
+(docs/fuselage.md). Exit codes (the same rule as ``study engine``): 0 when computed, trimmed or
+infeasible (the status and reason say which), 2 for bad input."""
 
 from __future__ import annotations
 

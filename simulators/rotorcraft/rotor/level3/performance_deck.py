@@ -26,9 +26,8 @@ from __future__ import annotations
 import dataclasses
 import fcntl
 import hashlib
-import multiprocessing
 import os
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from functools import lru_cache
 from pathlib import Path
 
@@ -117,8 +116,11 @@ def build_increment(aircraft: Aircraft, level1_table: dict[str, np.ndarray], ind
                 failed += bool(errors[0])
                 bar.update()
         else:
-            context = multiprocessing.get_context("spawn")  # independent of any pool we run inside
-            with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            # loky's executor (joblib's process pool, the evaluator's backend): fresh interpreters that
+            # never re-run the caller's main module, also from inside another pool's worker
+            from joblib.externals.loky import ProcessPoolExecutor
+
+            with ProcessPoolExecutor(max_workers=jobs) as pool:
                 futures = {pool.submit(_trim_node_rows, aircraft, *(f[i] for f in flat)): i for i in range(n)}
                 for future in as_completed(futures):
                     row, errors = future.result()

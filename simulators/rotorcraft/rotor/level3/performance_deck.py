@@ -42,7 +42,7 @@ from .direct_trims import level3_trim_conditions, trim_nodes
 
 DECK_VERSION = "level3-deck-1"
 #: nodes of the increment per axis (a subset of the level-1 deck's axis, both ends kept)
-CORRECTION_NODES = {"cw": 4, "mu": 8, "lc": 4, "mtip": 2}
+CORRECTION_NODES = {"cw": 3, "mu": 7, "lc": 3, "mtip": 1}
 DEFAULT_JOBS = 2
 _SOURCES = ("aircraft_rotor.py", "direct_trims.py", "flap_modes.py", "free_flight_balance.py",
             "free_flight_inflow.py", "free_flight_trim.py", "inflow_models.py", "modal_integrator.py",

@@ -2,7 +2,7 @@
 ground noise when the study configures it. Targets (issue 4): < 0.3 s median on one core without noise,
 < 1 s with noise. Prints the medians, the number of time steps and of trims, and the ratio to target.
 
-    python benchmarks/mission_speed.py [--study studies/police.yaml] [--repeat 7]
+    python benchmarks/mission_speed.py [--study studies/police.yaml] [--repeat 7] [--rotor level3]
 """
 
 from __future__ import annotations
@@ -38,11 +38,14 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--study", default=str(ROOT / "studies" / "police.yaml"))
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--rotor", choices=("level1", "level3"), help="rotor model (default: the study's)")
     args = parser.parse_args()
     study = load_study(args.study)
     space = DesignSpace.from_study(study)
     design = space.inputs(space.baseline_design())
     config = dict(study.adapter.config)
+    if args.rotor:
+        config["numerics"] = {**(config.get("numerics") or {}), "rotor_model": args.rotor}
     has_noise = config.get("noise") is not None
     quiet = dict(config)
     quiet.pop("noise", None)

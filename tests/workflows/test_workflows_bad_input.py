@@ -263,9 +263,10 @@ CASES: list[tuple[str, Callable[[Path], list[str]]]] = [
     ("unknown top-level option", _cli("--bogus", "run")),
     ("run without a study file", _cli("run")),
     ("validate with extra arguments", _cli("validate", "a.yaml", "b.yaml")),
-    # a mission cannot fly the level-3 rotor yet: refused, never a silent level-1 mission
-    ("mission with rotor_model level3",
-     _data_file("aircraft/bo105.yaml", edit=("name: Bo105-like", "name: Bo105-like\nrotor_model: level3"))),
+    # the fuselage interference switched on for an aircraft file without a body
+    ("mission with fuselage_interference but no geometry",
+     _data_file("aircraft/bo105.yaml",
+                edit=("name: Bo105-like", "name: Bo105-like\nfuselage_interference: true"))),
 ]
 
 

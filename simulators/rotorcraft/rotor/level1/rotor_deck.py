@@ -249,7 +249,11 @@ class _Table:
 
 class RotorDeck:
     """The performance decks of one aircraft (out of ground effect, built on first use; in ground effect,
-    built on the first in-ground-effect look-up) and the look-up of ``PowerModel.power_required``."""
+    built on the first in-ground-effect look-up) and the look-up of ``PowerModel.power_required``.
+    Conditions whose ground-effect factor is within ``ground_tolerance`` of 1 are looked up out of
+    ground effect."""
+
+    ground_tolerance = 1e-6
 
     def __init__(self, aircraft: Aircraft, data: dict[str, np.ndarray]) -> None:
         self.aircraft = aircraft
@@ -291,7 +295,7 @@ class RotorDeck:
         values = {"cw": c.weight / scale_f, "mu": airspeed_m_s / vt, "lc": climb_rate_m_s / vt,
                   "mtip": vt / c.sound, "kg": c.ground}
         rows, inside = self.free_air.interpolate(**values)
-        in_ground = c.ground < 1 - 1e-6
+        in_ground = c.ground < 1 - self.ground_tolerance
         if in_ground.any():
             g_rows, g_inside = self.ground.interpolate(**{k: v[in_ground] for k, v in values.items()})
             rows[in_ground] = g_rows

@@ -152,7 +152,12 @@ def _locked(kind: str, definition: dict, build):
 
 class Level3Deck(level1_deck.RotorDeck):
     """The level-1 deck of the aircraft's level-1 view plus the level-3 increment (module docstring);
-    the look-up of ``PowerModel.power_required`` for ``rotor_model: level3``."""
+    the look-up of ``PowerModel.power_required`` for ``rotor_model: level3``. A ground-effect factor
+    within 1e-4 of 1 (the rotor a few hundred metres up at speed: induced velocity 0.01 % lower) is
+    looked up out of ground effect: such points lie beyond the ground deck's advance ratios and would
+    otherwise each cost a direct level-3 trim, for an effect far below the deck's error."""
+
+    ground_tolerance = 1e-4
 
     def __init__(self, aircraft: Aircraft, level1_data: dict, increment: dict) -> None:
         super().__init__(level1_view(aircraft), level1_data)

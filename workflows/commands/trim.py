@@ -118,6 +118,17 @@ def _airspeeds_kt(text: str) -> tuple[np.ndarray, bool]:
     return values, is_range
 
 
+def _aircraft(args: argparse.Namespace, aircraft):
+    """The aircraft with the command's ``--rotor`` / ``--fuselage-interference`` / ``--fuselage-geometry``."""
+    from pathlib import Path
+
+    from simulators.rotorcraft.model_selection import ModelChoice, select_models
+
+    interference = None if args.fuselage_interference is None else args.fuselage_interference == "on"
+    geometry = Path(args.fuselage_geometry) if args.fuselage_geometry else None
+    return select_models(aircraft, ModelChoice(args.rotor, interference, geometry, None, "--"))
+
+
 def run(args: argparse.Namespace) -> int:
     from simulators.rotorcraft.aircraft import load_aircraft
     from simulators.rotorcraft.atmosphere import CEILING_M
@@ -151,14 +162,7 @@ def run(args: argparse.Namespace) -> int:
     for option, path in (("--plot", args.plot), ("--loads-csv", args.loads_csv)):
         if path:
             writable_output(path, option)
-    from pathlib import Path
-
-    from simulators.rotorcraft.model_selection import ModelChoice, select_models
-
-    interference = None if args.fuselage_interference is None else args.fuselage_interference == "on"
-    geometry = Path(args.fuselage_geometry) if args.fuselage_geometry else None
-    aircraft = select_models(load_aircraft(args.aircraft),
-                             ModelChoice(args.rotor, interference, geometry, None, "--"))
+    aircraft = _aircraft(args, load_aircraft(args.aircraft))
     rotor = aircraft.rotor_model
     if stations is not None and rotor != "level3":
         raise InputError(None, "--loads", "the level-3 rotor (--rotor level3)", got=f"--rotor {rotor}")

@@ -140,8 +140,8 @@ class DataFileParameters:
                 float(self._numerics()["source_parameter_step"]))
         return cache[token]
 
-    @staticmethod
-    def _load_aircraft_from(path: Path):
+    def _load_aircraft_from(self, path: Path):
+        """The aircraft of ``path`` with the study's rotor model and fuselage interference (``_select``)."""
         from simulators.rotorcraft.aircraft import load_aircraft
 
-        return load_aircraft(path)
+        return self._select(load_aircraft(path))

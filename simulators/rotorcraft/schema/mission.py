@@ -154,13 +154,18 @@ class Numerics(Schema):
     #: relative node spacing of the noise-source databases of changed aircraft-file parameters (0: build
     #: the database at each parameter set; simulators/rotorcraft/noise/parameter_source.py)
     source_parameter_step: real(0.0, 0.5) = 0.2
+    # the study's choice over the aircraft file's (None: the file's); simulators.rotorcraft.model_selection
+    rotor_model: Literal["level1", "level3"] | None = None
+    fuselage_interference: Annotated[bool, Field(strict=True)] | None = None
 
 
 class MissionAdapterConfig(Schema):
-    """``adapter.config`` of the ``rotorcraft-mission`` adapter (paths relative to the study file)."""
+    """``adapter.config`` of the ``rotorcraft-mission`` adapter (paths relative to the study file);
+    ``fuselage_geometry`` names a file whose ``fuselage_geometry`` section replaces the aircraft file's."""
 
     aircraft: Text
     engine: Text | None = None
+    fuselage_geometry: Text | None = None
     mission: Text
     noise: Text | dict[str, Any] | None = None
     numerics: Numerics | None = None

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from surrogates.kriging_loo import loo_closed_form
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
 
@@ -164,17 +165,9 @@ class KrigingSurface(Surface):
         return cols[0] if self.y_.ndim == 1 else np.column_stack(cols)
 
     def loo_predictions(self, *, max_points: int | None = None, seed: int = 0) -> np.ndarray:
-        """Leave-one-out predictions, refitting with the trained hyper-parameters fixed (SMT
-        ``hyper_opt='NoOp'``). ``max_points`` limits the work to a random subset (others NaN)."""
-        n = self.X_unit_.shape[0]
-        y2 = self.y_.reshape(n, -1)
-        out = np.full_like(y2, np.nan)
-        idx = np.arange(n)
-        if max_points is not None and max_points < n:
-            idx = np.sort(np.random.default_rng(seed).choice(n, size=max_points, replace=False))
-        for i in idx:
-            keep = np.arange(n) != i
-            for j, theta in enumerate(self.theta_):
-                model, _ = self._train(self.X_unit_[keep], y2[keep, j], theta, "NoOp", self.nugget_[j])
-                out[i, j] = model.predict_values(self.X_unit_[i : i + 1]).ravel()[0]
-        return out.reshape(self.y_.shape)
+        """Leave-one-out predictions at every training point with the trained hyper-parameters fixed,
+        in closed form (Dubrule 1983, :func:`surrogates.kriging_loo.loo_closed_form`): no refits, so
+        ``max_points`` and ``seed`` (the bound on refits of the interface) do not limit it."""
+        y2 = self.y_.reshape(self.X_unit_.shape[0], -1)
+        out = np.column_stack([loo_closed_form(model) for model in self.models_])
+        return out.reshape(y2.shape).reshape(self.y_.shape)

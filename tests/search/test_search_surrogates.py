@@ -84,25 +84,8 @@ def test_kriging_interpolates_and_kpls_runs(data):
     np.testing.assert_allclose(krg.predict(X), y, atol=1e-5)
     kpls = KrigingSurface(kind="KPLS", n_comp=2, lower=lower, upper=upper).fit(X, y)
     assert np.abs(kpls.predict(X) - y).max() < 0.05 * np.ptp(y)
-    partial = krg.loo_predictions(max_points=5)
-    assert np.isfinite(partial).sum() == 5
-
-
-def test_kriging_loo_uses_fixed_hyper_parameters(data):
-    """Refitting without point i with NoOp keeps theta; the LOO prediction differs from the full fit."""
-    X, y, lower, upper = data
-    krg = KrigingSurface(lower=lower, upper=upper).fit(X[:20], y[:20])
-    loo = krg.loo_predictions()
-    assert np.all(np.isfinite(loo))
-    assert np.abs(loo - y[:20]).max() > 1e-6
-    # the LOO prediction at i is the NoOp model fitted to the other 19 points (an independent refit)
-    from smt.surrogate_models import KRG
-
-    u = (X[:20] - lower) / (upper - lower)
-    m = KRG(theta0=krg.theta_[0], hyper_opt="NoOp", print_global=False)
-    m.set_training_values(u[1:], y[1:20])
-    m.train()
-    assert loo[0] == pytest.approx(float(m.predict_values(u[:1])[0, 0]), abs=1e-10)
+    every = krg.loo_predictions(max_points=5)  # closed form: every point (no refits to bound)
+    assert np.isfinite(every).sum() == len(X)
 
 
 def test_surface_set_per_output_and_persistence(data, tmp_path):
@@ -119,7 +102,7 @@ def test_surface_set_per_output_and_persistence(data, tmp_path):
     pred = sset.predict(X[:5])
     np.testing.assert_allclose(pred["a"], y[:5], rtol=1e-8)
     reports = sset.validate(kriging_max_points=10)
-    assert reports["b"].n_points == 10 and reports["a"].n_points == len(X)
+    assert reports["b"].n_points == len(X) and reports["a"].n_points == len(X)  # both closed forms
     save(sset, tmp_path / "s")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.json", "s.npz"]
     again = load(tmp_path / "s")
@@ -191,7 +174,7 @@ def test_kriging_raises_the_nugget_when_smt_cannot_train(data, monkeypatch):
     np.testing.assert_allclose(s.predict(X), y, atol=1e-5 * np.ptp(y))  # still interpolates
     seen.clear()
     loo = s.loo_predictions(max_points=3)
-    assert np.isfinite(loo).sum() == 3 and min(seen) == pytest.approx(1e5 * np.finfo(float).eps)
+    assert np.isfinite(loo).all() and seen == []  # closed form on the trained factors: no refit
     with pytest.raises(RuntimeError, match="max_nugget"):
         KrigingSurface(lower=lower, upper=upper, max_nugget=1e-13).fit(X, y)
 

@@ -7,7 +7,8 @@ space's bounds)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -29,6 +30,53 @@ def make_surface(method: str, options: Mapping[str, Any] | None, lower: np.ndarr
     if method == "kpls":
         opts.setdefault("kind", "KPLS")
     return METHODS[method](**opts, lower=lower, upper=upper)
+
+
+Runner = Callable[[Callable[[Any], Any], list[Any]], list[Any]]
+
+
+@dataclass(frozen=True)
+class FitTask:
+    """One output's fit: a fresh surface of ``method`` / ``options``, or ``kept`` (a fitted surface)
+    refitted with its hyper-parameters kept."""
+
+    X: np.ndarray
+    y: np.ndarray
+    method: str
+    options: Mapping[str, Any]
+    lower: np.ndarray | None
+    upper: np.ndarray | None
+    kept: Surface | None = None
+
+    def cost(self) -> int:
+        """A rank of the expected fit time: a hyper-parameter search first, a fixed refit next."""
+        return 0 if self.method == "rbf" else 1 if self.kept is not None else 2
+
+
+def fit_task(task: FitTask) -> Surface:
+    """The fitted surface of ``task`` (module-level, so that a process pool can run it). BLAS is held
+    to one thread wherever it runs: the parallelism is over outputs, and the same thread count makes
+    a fit in a worker the same computation, to the bit, as one here."""
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        if task.kept is not None:
+            return task.kept.refit(task.X, task.y)
+        return make_surface(task.method, dict(task.options), task.lower, task.upper).fit(task.X, task.y)
+
+
+def run_fits(tasks: list[FitTask], runner: Runner | None) -> list[Surface]:
+    """The surfaces of ``tasks`` in their order, fitted by ``runner`` (the costliest handed out first)."""
+    order = sorted(range(len(tasks)), key=lambda i: -tasks[i].cost())
+    done = (runner or _serial)(fit_task, [tasks[i] for i in order])
+    out: list[Surface] = [None] * len(tasks)  # type: ignore[list-item]
+    for i, surface in zip(order, done, strict=True):
+        out[i] = surface
+    return out
+
+
+def _serial(function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
+    return [function(item) for item in items]
 
 
 class SurfaceSet:
@@ -57,22 +105,29 @@ class SurfaceSet:
         *,
         keep_from: SurfaceSet | None = None,
         keep: tuple[str, ...] | list[str] = (),
+        runner: Runner | None = None,
     ) -> SurfaceSet:
         """Fit every output of ``methods`` on designs ``X`` (n, d) and outputs ``Y[name]`` (n,).
         ``keep``: outputs whose surfaces are ``keep_from``'s refitted with their learned
-        hyper-parameters kept (:meth:`Surface.refit`: no new search)."""
+        hyper-parameters kept (:meth:`Surface.refit`: no new search). ``runner(function, items)``:
+        how the independent fits run (default: one after the other here; a step passes its
+        evaluator's pool); each fit is the same computation wherever it runs."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
         self.outputs_ = tuple(self.methods)
-        self.surfaces_ = {}
         opts = self.options or {}
-        for name in self.outputs_:
-            y = np.asarray(Y[name], dtype=float)
-            if keep_from is not None and name in keep:
-                self.surfaces_[name] = keep_from.surfaces_[name].refit(X, y)
-                continue
-            method = self.methods[name]
-            surface = make_surface(method, dict(opts.get(method) or {}), self.lower, self.upper)
-            self.surfaces_[name] = surface.fit(X, y)
+        tasks = [
+            FitTask(
+                X,
+                np.asarray(Y[name], dtype=float),
+                self.methods[name],
+                dict(opts.get(self.methods[name]) or {}),
+                self.lower,
+                self.upper,
+                keep_from.surfaces_[name] if keep_from is not None and name in keep else None,
+            )
+            for name in self.outputs_
+        ]
+        self.surfaces_ = dict(zip(self.outputs_, run_fits(tasks, runner), strict=True))
         self.n_features_in_ = X.shape[1]
         return self
 

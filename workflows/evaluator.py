@@ -205,6 +205,19 @@ class Evaluator:
         """Wait until at least one submitted task is finished; return the finished outcomes."""
         return self.pool.collect()
 
+    def map(self, function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
+        """``[function(item) for item in items]`` on the same workers as the evaluations (this process,
+        the loky pool or the dask cluster), results in the order of ``items``; for pure, picklable
+        module-level functions (surface fits). An exception of a task is raised here."""
+        if len(items) <= 1 or (self.backend is None and self.jobs <= 1):
+            return [function(item) for item in items]
+        if self.backend is not None:
+            client = self.dask_client()
+            return client.gather(client.map(function, items, pure=False))
+        pool = self.pool
+        futures = [pool._pool().submit(function, item) for item in items]
+        return [future.result() for future in futures]
+
     def dask_client(self):
         if self._client is None:
             from distributed import Client

@@ -240,6 +240,10 @@ class Context:
         )
 
     # -- reading --------------------------------------------------------------------------------------
+    def map_tasks(self, function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
+        """``function`` over ``items`` on the evaluator's workers (:meth:`Evaluator.map`)."""
+        return self.evaluator.map(function, items)
+
     def records(self, *, status: str | None = None, step: str | None = None) -> list[Record]:
         """Stored evaluations of this study's current model (rows of an earlier adapter configuration,
         data or version are left out)."""

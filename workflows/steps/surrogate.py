@@ -9,8 +9,10 @@ Options:
 - ``outputs``: the outputs to fit (default: every study output except ``feasible``);
 - ``rbf``: ``{kernel, epsilon, degree, smoothing}``; ``kriging``: ``{kind, n_comp, corr, poly,
   hyper_opt, nugget, n_start, seed}`` (``hyper_opt`` default ``Cobyla``);
-- ``validation``: ``loo`` (default) or ``none``; ``kriging_loo_points``: LOO refits per Kriging
-  output (default 100; all points when null);
+- ``validation``: ``loo`` (default) or ``none``: leave-one-out of every surface on every training
+  point, in closed form (RBF: Rippa 1999; Kriging: Dubrule 1983, hyper-parameters fixed);
+  ``kriging_loo_points`` bounded the former Kriging LOO refits and is accepted for existing study
+  files, without effect (there are no refits to bound);
 - ``strong_correlation``: |r| from which two outputs count as strongly correlated (default 0.95);
 - ``hyperparameters_from``: an earlier surrogate step; every Kriging / KPLS output fitted here by the
   same method and Kriging options as there keeps that step's trained correlation parameters (SMT
@@ -19,6 +21,10 @@ Options:
 - ``feasibility``: ``auto`` (default: when the data hold infeasible evaluations), ``true`` or ``false``:
   also fit a surface ``feasible`` (cubic RBF of 1 = ok, 0 = infeasible over both kinds of evaluation),
   so that searches can keep to the feasible region with the constraint ``"feasible >= 0.5"``.
+
+The outputs are fitted in parallel on the study's evaluation workers (``ctx.map_tasks``: serial with
+``--jobs 1``, the loky pool, or the dask cluster of ``--backend``), each fit with one BLAS thread, so
+that the surfaces are the same, to the bit, whatever the workers.
 
 The fitted :class:`surrogates.surface_set.SurfaceSet` is the step's artifact (also written alone to
 ``artifacts/<step>/surfaces.json`` and ``.npz``, readable with :func:`surrogates.persistence.load`); it
@@ -29,180 +35,18 @@ is refitted only when the training data, the options or the ``hyperparameters_fr
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from simulators.errors import InputError
 from surrogates.persistence import save
-from surrogates.rbf import KERNELS
-from surrogates.surface_set import METHODS, SurfaceSet
+from surrogates.surface_set import SurfaceSet
 from workflows.steps.artifacts import earlier_artifact
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.surrogate_options import SurrogateOptions, parse_surrogate_options
 
-_KEYS = (
-    "feasibility",
-    "hyperparameters_from",
-    "data",
-    "method",
-    "per_output",
-    "outputs",
-    "rbf",
-    "kriging",
-    "validation",
-    "kriging_loo_points",
-    "strong_correlation",
-)
-_RBF_KEYS = ("kernel", "epsilon", "degree", "smoothing")
-_KRIGING_KEYS = (
-    "kind", "n_comp", "corr", "poly", "hyper_opt", "nugget", "max_nugget", "n_start", "seed", "theta0"
-)
-
-
-@dataclass(frozen=True)
-class SurrogateOptions:
-    data: tuple[str, ...]
-    method: str = "rbf"
-    per_output: Mapping[str, str] = field(default_factory=dict)
-    outputs: tuple[str, ...] = ()
-    rbf: Mapping[str, Any] = field(default_factory=dict)
-    kriging: Mapping[str, Any] = field(default_factory=dict)
-    validation: str = "loo"
-    kriging_loo_points: int | None = 100
-    strong_correlation: float = 0.95
-    feasibility: str = "auto"
-    hyperparameters_from: str | None = None
-
-
-def _names(value: Any) -> tuple[str, ...] | None:
-    if isinstance(value, str):
-        return (value,)
-    if isinstance(value, list) and value and all(isinstance(v, str) for v in value):
-        return tuple(value)
-    return None
-
-
-def _number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
-
-
-def parse_surrogate_options(raw: Mapping[str, Any], where: OptionContext) -> SurrogateOptions:
-    """Validate the options of a ``surrogate`` step (errors name ``pipeline.<name>.<option>``)."""
-    f, k = where.file, where.key
-    for key in raw:
-        if key not in _KEYS:
-            raise InputError(f, f"{k}.{key}", f"one of the surrogate options {', '.join(_KEYS)}", got=key)
-    data = _names(raw.get("data"))
-    if data is None:
-        raise InputError(
-            f,
-            f"{k}.data",
-            "the name (or list of names) of earlier steps with evaluations",
-            got=raw.get("data"),
-        )
-    for name in data:
-        if name not in where.earlier_steps:
-            raise InputError(
-                f, f"{k}.data", f"an earlier step ({', '.join(where.earlier_steps) or 'none'})", got=name
-            )
-    methods = sorted(METHODS)
-    method = raw.get("method", "rbf")
-    if method not in METHODS:
-        raise InputError(f, f"{k}.method", f"one of {', '.join(methods)}", got=method)
-    known = [o for o in where.outputs]
-    outputs = raw.get("outputs")
-    if outputs is None:
-        outputs = tuple(o for o in known if o != "feasible")
-    else:
-        outputs = _names(outputs)
-        if outputs is None:
-            raise InputError(f, f"{k}.outputs", "a list of output names", got=raw.get("outputs"))
-        for o in outputs:
-            if o not in where.outputs:
-                raise InputError(f, f"{k}.outputs", f"an output of the study ({', '.join(known)})", got=o)
-    if not outputs:
-        raise InputError(f, f"{k}.outputs", "at least one output to fit")
-    per_output = raw.get("per_output", {}) or {}
-    if not isinstance(per_output, Mapping):
-        raise InputError(f, f"{k}.per_output", "a mapping {output: method}", got=per_output)
-    for o, m in per_output.items():
-        if o not in outputs:
-            raise InputError(
-                f, f"{k}.per_output.{o}", f"an output that is fitted ({', '.join(outputs)})", got=o
-            )
-        if m not in METHODS:
-            raise InputError(f, f"{k}.per_output.{o}", f"one of {', '.join(methods)}", got=m)
-    rbf = raw.get("rbf", {}) or {}
-    if not isinstance(rbf, Mapping):
-        raise InputError(f, f"{k}.rbf", "a mapping of RBF options", got=rbf)
-    for key in rbf:
-        if key not in _RBF_KEYS:
-            raise InputError(f, f"{k}.rbf.{key}", f"one of {', '.join(_RBF_KEYS)}", got=key)
-    if "kernel" in rbf and rbf["kernel"] not in KERNELS:
-        raise InputError(f, f"{k}.rbf.kernel", f"one of {', '.join(sorted(KERNELS))}", got=rbf["kernel"])
-    if rbf.get("kernel") not in (None, "linear", "thin_plate_spline", "cubic", "quintic") and not _number(
-        rbf.get("epsilon")
-    ):
-        raise InputError(
-            f, f"{k}.rbf.epsilon", f"a shape parameter for kernel {rbf['kernel']}", got=rbf.get("epsilon")
-        )
-    if "epsilon" in rbf and (not _number(rbf["epsilon"]) or rbf["epsilon"] <= 0):
-        raise InputError(f, f"{k}.rbf.epsilon", "a positive number", got=rbf["epsilon"])
-    if "degree" in rbf and (
-        not isinstance(rbf["degree"], int) or isinstance(rbf["degree"], bool) or rbf["degree"] < -1
-    ):
-        raise InputError(f, f"{k}.rbf.degree", "an integer >= -1", got=rbf["degree"])
-    if "smoothing" in rbf and (not _number(rbf["smoothing"]) or rbf["smoothing"] < 0):
-        raise InputError(f, f"{k}.rbf.smoothing", "a non-negative number", got=rbf["smoothing"])
-    kriging = raw.get("kriging", {}) or {}
-    if not isinstance(kriging, Mapping):
-        raise InputError(f, f"{k}.kriging", "a mapping of Kriging options", got=kriging)
-    for key in kriging:
-        if key not in _KRIGING_KEYS:
-            raise InputError(f, f"{k}.kriging.{key}", f"one of {', '.join(_KRIGING_KEYS)}", got=key)
-    if kriging.get("hyper_opt", "Cobyla") not in ("Cobyla", "TNC", "NoOp"):
-        raise InputError(f, f"{k}.kriging.hyper_opt", "Cobyla, TNC or NoOp", got=kriging["hyper_opt"])
-    for key in ("nugget", "max_nugget"):
-        if key in kriging and (not _number(kriging[key]) or not 0 < kriging[key] < 1):
-            raise InputError(f, f"{k}.kriging.{key}", "a number in (0, 1)", got=kriging[key])
-    if kriging.get("kind", "KRG") not in ("KRG", "KPLS"):
-        raise InputError(f, f"{k}.kriging.kind", "KRG or KPLS", got=kriging["kind"])
-    validation = raw.get("validation", "loo")
-    if validation not in ("loo", "none"):
-        raise InputError(f, f"{k}.validation", "loo or none", got=validation)
-    loo_points = raw.get("kriging_loo_points", 100)
-    if loo_points is not None and (
-        not isinstance(loo_points, int) or isinstance(loo_points, bool) or loo_points < 1
-    ):
-        raise InputError(f, f"{k}.kriging_loo_points", "a positive integer or null", got=loo_points)
-    strong = raw.get("strong_correlation", 0.95)
-    if not _number(strong) or not 0 < strong <= 1:
-        raise InputError(f, f"{k}.strong_correlation", "a number in (0, 1]", got=strong)
-    feasibility = raw.get("feasibility", "auto")
-    if feasibility not in ("auto", True, False):
-        raise InputError(f, f"{k}.feasibility", "auto, true or false", got=feasibility)
-    source = raw.get("hyperparameters_from")
-    if source is not None and (not isinstance(source, str) or where.earlier_steps.get(source) != "surrogate"):
-        earlier = [n for n, kind in where.earlier_steps.items() if kind == "surrogate"]
-        raise InputError(
-            f, f"{k}.hyperparameters_from", f"an earlier surrogate step ({', '.join(earlier) or 'none'})",
-            got=source,
-        )
-    return SurrogateOptions(
-        data,
-        method,
-        dict(per_output),
-        tuple(outputs),
-        dict(rbf),
-        dict(kriging),
-        validation,
-        loo_points,
-        float(strong),
-        {True: "true", False: "false"}.get(feasibility, "auto"),
-        source,
-    )
-
+__all__ = ["SurrogateOptions", "SurrogateStep", "parse_surrogate_options"]
 
 def feasibility_data(ctx: StepContext, steps: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
     """Designs of the ``ok`` and ``infeasible`` evaluations of ``steps`` and their flag (1 / 0)."""
@@ -281,6 +125,7 @@ class SurrogateStep(Step):
     """Fit, validate and store one response surface per output; report the outputs' correlation."""
 
     kind = "surrogate"
+    version = "2"  # 2: Kriging leave-one-out in closed form on every point (was: refits of a subset)
     upstream = ("hyperparameters_from",)
     artifact_shape = {"surfaces": SurfaceSet, "quality": dict, "correlation": dict}
 
@@ -308,7 +153,7 @@ class SurrogateStep(Step):
             kept = surfaces.keepable(source)
 
         def fit() -> dict[str, Any]:
-            fitted = surfaces.fit(X, Y, keep_from=source, keep=kept)
+            fitted = surfaces.fit(X, Y, keep_from=source, keep=kept, runner=ctx.map_tasks)
             if with_feasibility:
                 add_feasibility(fitted, XF, flag)
             quality = (

@@ -1,0 +1,72 @@
+"""Surfaces fitted in parallel on the evaluator's workers are the serial ones, to the bit (issue 16).
+
+Each output's fit is one task (:func:`surrogates.surface_set.fit_task`, one BLAS thread wherever it
+runs), handed to the evaluator's loky pool by :meth:`workflows.evaluator.Evaluator.map`; the set, its
+predictions, hyper-parameters and leave-one-out values must equal those of the serial fit exactly.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from surrogates.surface_set import SurfaceSet
+from workflows.evaluator import Evaluator
+
+
+def _data(n=60, seed=2):
+    rng = np.random.default_rng(seed)
+    lower, upper = np.array([0.0, -3.0, 100.0]), np.array([4.0, 3.0, 104.0])
+    X = lower + rng.random((n, 3)) * (upper - lower)
+    u = (X - lower) / (upper - lower)
+    Y = {
+        "a": 10 + np.sin(3 * u[:, 0]) * np.cos(2 * u[:, 1]) + u[:, 2] ** 2,
+        "b": 5 + (u**2).sum(1) + 0.3 * u[:, 0] * u[:, 2],
+        "c": np.exp(u[:, 1]) - u[:, 0],
+    }
+    return X, Y, lower, upper
+
+
+def _set(lower, upper):
+    one_start = {"n_start": 1}  # a short COBYLA search: the test is about where it runs, not its result
+    return SurfaceSet(methods={"a": "kriging", "b": "kpls", "c": "rbf"},
+                      options={"kriging": one_start, "kpls": one_start}, lower=lower, upper=upper)
+
+
+def _same(one: SurfaceSet, other: SurfaceSet, probe: np.ndarray) -> None:
+    for name in one.outputs_:
+        s, t = one.surfaces_[name], other.surfaces_[name]
+        assert type(s) is type(t) and s.hyperparameters() == t.hyperparameters()
+        np.testing.assert_array_equal(s.predict(probe), t.predict(probe))
+        np.testing.assert_array_equal(s.loo_predictions(), t.loo_predictions())
+
+
+@pytest.fixture(scope="module")
+def pool():
+    evaluator = Evaluator(None, jobs=2)
+    yield evaluator
+    evaluator.close()
+
+
+def test_parallel_fits_equal_serial_fits_to_the_bit(pool):
+    X, Y, lower, upper = _data()
+    probe = lower + np.random.default_rng(4).random((200, 3)) * (upper - lower)
+    serial = _set(lower, upper).fit(X, Y)
+    parallel = _set(lower, upper).fit(X, Y, runner=pool.map)
+    assert parallel.outputs_ == ("a", "b", "c")  # in the order of the methods, whatever the dispatch
+    _same(serial, parallel, probe)
+    # refits with the hyper-parameters kept (hyperparameters_from): the same on the workers too
+    X2 = np.vstack([X, lower + 0.5 * (upper - lower)])
+    Y2 = {k: np.append(v, v.mean()) for k, v in Y.items()}
+    keep = ("a", "b")
+    again = _set(lower, upper).fit(X2, Y2, keep_from=serial, keep=keep)
+    again_parallel = _set(lower, upper).fit(X2, Y2, keep_from=serial, keep=keep, runner=pool.map)
+    _same(again, again_parallel, probe)
+    assert again.surfaces_["a"].hyperparameters()["theta"] == serial.surfaces_["a"].hyperparameters()["theta"]
+
+
+def test_evaluator_map_keeps_the_order_and_raises_a_tasks_error(pool):
+    assert pool.map(abs, [-3, 2, -1, 0]) == [3, 2, 1, 0]
+    assert Evaluator(None, jobs=1).map(abs, [-1, -2]) == [1, 2]
+    with pytest.raises(ValueError, match="math domain"):
+        pool.map(math.sqrt, [4.0, -1.0])

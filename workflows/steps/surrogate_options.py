@@ -1,0 +1,144 @@
+"""The options of a ``surrogate`` step: a pydantic model (:class:`SurrogateSchema`) validated through
+:func:`simulators.data_file.validate` (errors: one line naming ``pipeline.<step>.<option>``), turned
+into the frozen :class:`SurrogateOptions` the step and its artifact key use.
+
+What each option means is documented in :mod:`workflows.steps.surrogate` and docs/search.md.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from pydantic import ValidationInfo, model_validator
+
+from simulators.data_file import validate
+from simulators.schema_types import Flag, NonEmptyText, Schema, Text, input_error, integer, real
+from surrogates.rbf import KERNELS, SCALE_INVARIANT
+from workflows.steps.base import OptionContext
+
+Method = Literal["kpls", "kriging", "rbf"]
+Names = NonEmptyText | tuple[NonEmptyText, ...]
+
+
+@dataclass(frozen=True)
+class SurrogateOptions:
+    data: tuple[str, ...]
+    method: str = "rbf"
+    per_output: Mapping[str, str] = field(default_factory=dict)
+    outputs: tuple[str, ...] = ()
+    rbf: Mapping[str, Any] = field(default_factory=dict)
+    kriging: Mapping[str, Any] = field(default_factory=dict)
+    validation: str = "loo"
+    kriging_loo_points: int | None = 100
+    strong_correlation: float = 0.95
+    feasibility: str = "auto"
+    hyperparameters_from: str | None = None
+
+
+class RBFOptions(Schema):
+    """scipy ``RBFInterpolator`` settings of :class:`surrogates.rbf.RBFSurface`."""
+
+    kernel: Literal[tuple(sorted(KERNELS))] | None = None  # type: ignore[valid-type]
+    epsilon: real(gt=0.0) | None = None
+    degree: integer(ge=-1) | None = None
+    smoothing: real(ge=0.0) | None = None
+
+    @model_validator(mode="after")
+    def _shape_parameter(self):
+        if self.kernel not in (None, *SCALE_INVARIANT) and self.epsilon is None:
+            raise input_error("epsilon", f"a shape parameter for kernel {self.kernel}")
+        return self
+
+
+class KrigingOptions(Schema):
+    """SMT ``KRG`` / ``KPLS`` settings of :class:`surrogates.kriging.KrigingSurface`."""
+
+    kind: Literal["KRG", "KPLS"] | None = None
+    n_comp: integer(ge=1) | None = None
+    corr: Text | None = None
+    poly: Literal["constant", "linear", "quadratic"] | None = None
+    hyper_opt: Literal["Cobyla", "TNC", "NoOp"] | None = None
+    nugget: real(gt=0.0, lt=1.0) | None = None
+    max_nugget: real(gt=0.0, lt=1.0) | None = None
+    n_start: integer(ge=1) | None = None
+    seed: integer(ge=0) | None = None
+    theta0: tuple[real(gt=0.0), ...] | None = None
+
+
+class SurrogateSchema(Schema):
+    """A ``surrogate`` step's options; the checks against the study (earlier steps, outputs) read the
+    validation context ``{"where": OptionContext}``."""
+
+    data: Names | None = None
+    method: Method = "rbf"
+    per_output: dict[Text, Method] | None = None
+    outputs: Names | None = None
+    rbf: RBFOptions | None = None
+    kriging: KrigingOptions | None = None
+    validation: Literal["loo", "none"] = "loo"
+    kriging_loo_points: integer(ge=1) | None = 100
+    strong_correlation: real(gt=0.0, le=1.0) = 0.95
+    feasibility: Literal["auto"] | Flag = "auto"
+    hyperparameters_from: Text | None = None
+
+    @model_validator(mode="after")
+    def _against_the_study(self, info: ValidationInfo):
+        where: OptionContext = (info.context or {})["where"]
+        data = (self.data,) if isinstance(self.data, str) else self.data
+        if not data:
+            raise input_error("data", "the name (or list of names) of earlier steps with evaluations",
+                              got=None if data is None else list(data))
+        for name in data:
+            if name not in where.earlier_steps:
+                earlier = ", ".join(where.earlier_steps) or "none"
+                raise input_error("data", f"an earlier step ({earlier})", got=name)
+        known = ", ".join(where.outputs)
+        for o in self.output_names(where):
+            if o not in where.outputs:
+                raise input_error("outputs", f"an output of the study ({known})", got=o)
+        if not self.output_names(where):
+            raise input_error("outputs", "at least one output to fit")
+        fitted = self.output_names(where)
+        for o in self.per_output or {}:
+            if o not in fitted:
+                raise input_error(f"per_output.{o}", f"an output that is fitted ({', '.join(fitted)})", got=o)
+        source = self.hyperparameters_from
+        if source is not None and where.earlier_steps.get(source) != "surrogate":
+            earlier = [n for n, kind in where.earlier_steps.items() if kind == "surrogate"]
+            raise input_error("hyperparameters_from",
+                              f"an earlier surrogate step ({', '.join(earlier) or 'none'})", got=source)
+        return self
+
+    def output_names(self, where: OptionContext) -> tuple[str, ...]:
+        if self.outputs is None:
+            return tuple(o for o in where.outputs if o != "feasible")
+        return (self.outputs,) if isinstance(self.outputs, str) else tuple(self.outputs)
+
+    def options(self, where: OptionContext) -> SurrogateOptions:
+        """The frozen options (only the estimator keys given are passed on: the estimators' own
+        defaults apply to the others, and the artifact key is that of the given keys)."""
+        given = {"exclude_none": True}
+        kriging = self.kriging.model_dump(**given) if self.kriging else {}
+        if "theta0" in kriging:
+            kriging["theta0"] = list(kriging["theta0"])
+        return SurrogateOptions(
+            (self.data,) if isinstance(self.data, str) else tuple(self.data),
+            self.method,
+            dict(self.per_output or {}),
+            self.output_names(where),
+            self.rbf.model_dump(**given) if self.rbf else {},
+            kriging,
+            self.validation,
+            self.kriging_loo_points,
+            float(self.strong_correlation),
+            {True: "true", False: "false"}.get(self.feasibility, "auto"),
+            self.hyperparameters_from,
+        )
+
+
+def parse_surrogate_options(raw: Mapping[str, Any], where: OptionContext) -> SurrogateOptions:
+    """Validate the options of a ``surrogate`` step (errors name ``pipeline.<name>.<option>``)."""
+    schema = validate(SurrogateSchema, dict(raw), where.file, key=where.key, context={"where": where})
+    return schema.options(where)

@@ -44,6 +44,21 @@ class Evaluation:
     reason: str | None = None
 
 
+@dataclass(frozen=True)
+class DeckBuild:
+    """One independent build an adapter's ``setup`` would otherwise do in every worker (a performance
+    deck, a noise database): ``function(*args)`` builds it into the on-disk cache (loads it when it is
+    there already). Picklable, so that the evaluator's workers can share the builds out."""
+
+    label: str
+    function: Any
+    args: tuple = ()
+
+    def __call__(self) -> str:
+        self.function(*self.args)
+        return self.label
+
+
 class Adapter(ABC):
     """Base class of all simulator adapters.
 
@@ -72,6 +87,11 @@ class Adapter(ABC):
 
         The default does nothing: adapters without data to load need not override it."""
         return None  # noqa: B027 -- optional hook, deliberately not abstract
+
+    def deck_builds(self) -> list[DeckBuild]:
+        """The cached data ``setup`` needs that is not in the cache yet, as independent builds the
+        pipeline runs on its workers before the first evaluation. Default: none."""
+        return []
 
     @abstractmethod
     def inputs(self) -> dict[str, Port]:

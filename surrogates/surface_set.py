@@ -53,26 +53,59 @@ class FitTask:
         return 0 if self.method == "rbf" else 1 if self.kept is not None else 2
 
 
-def fit_task(task: FitTask) -> Surface:
-    """The fitted surface of ``task`` (module-level, so that a process pool can run it). BLAS is held
-    to one thread wherever it runs: the parallelism is over outputs, and the same thread count makes
-    a fit in a worker the same computation, to the bit, as one here."""
+def fit_task(task: FitTask) -> tuple[Surface, float]:
+    """The fitted surface of ``task`` and the CPU seconds of its fit (module-level, so that a process
+    pool can run it). BLAS is held to one thread wherever it runs: the parallelism is over outputs,
+    and the same thread count makes a fit in a worker the same computation, to the bit, as one here."""
+    import time
+
     from threadpoolctl import threadpool_limits
 
+    start = time.process_time()
     with threadpool_limits(limits=1, user_api="blas"):
         if task.kept is not None:
-            return task.kept.refit(task.X, task.y)
-        return make_surface(task.method, dict(task.options), task.lower, task.upper).fit(task.X, task.y)
+            surface = task.kept.refit(task.X, task.y)
+        else:
+            fresh = make_surface(task.method, dict(task.options), task.lower, task.upper)
+            surface = fresh.fit(task.X, task.y)
+    return surface, time.process_time() - start
 
 
-def run_fits(tasks: list[FitTask], runner: Runner | None) -> list[Surface]:
-    """The surfaces of ``tasks`` in their order, fitted by ``runner`` (the costliest handed out first)."""
+def run_fits(tasks: list[FitTask], runner: Runner | None) -> list[tuple[Surface, float]]:
+    """(surface, fit CPU seconds) of ``tasks`` in their order, fitted by ``runner`` (the costliest
+    handed out first)."""
     order = sorted(range(len(tasks)), key=lambda i: -tasks[i].cost())
     done = (runner or _serial)(fit_task, [tasks[i] for i in order])
-    out: list[Surface] = [None] * len(tasks)  # type: ignore[list-item]
-    for i, surface in zip(order, done, strict=True):
-        out[i] = surface
+    out: list[tuple[Surface, float]] = [None] * len(tasks)  # type: ignore[list-item]
+    for i, result in zip(order, done, strict=True):
+        out[i] = result
     return out
+
+
+def affine_twins(tasks: list[FitTask], tol: float = 1e-12) -> dict[int, int]:
+    """Fresh Kriging / KPLS fits whose outputs are an affine image of an earlier one's (same method and
+    options, standardised values equal within ``tol``, either sign): ``{index: earlier index}``. Their
+    likelihood is the same function of the hyper-parameters (Kriging standardises the outputs), so
+    the earlier search's hyper-parameters are theirs: e.g. CO2 = 3.16 x fuel (a constant emission
+    index). They are refitted with them kept instead of searched again."""
+    def standard(y: np.ndarray) -> np.ndarray | None:
+        spread = y.std(ddof=1) if y.size > 1 else 0.0
+        return (y - y.mean()) / spread if spread > 0 else None
+
+    seen: list[tuple[int, np.ndarray]] = []
+    twins: dict[int, int] = {}
+    for i, task in enumerate(tasks):
+        z = standard(task.y) if task.method != "rbf" and task.kept is None else None
+        if z is None:
+            continue
+        for j, zj in seen:
+            same = tasks[j].method == task.method and tasks[j].options == task.options
+            if same and min(np.abs(z - zj).max(), np.abs(z + zj).max()) <= tol:
+                twins[i] = j
+                break
+        else:
+            seen.append((i, z))
+    return twins
 
 
 def _serial(function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
@@ -83,7 +116,9 @@ class SurfaceSet:
     """One fitted surface per output name.
 
     ``methods``: output -> method name; ``options``: method name -> estimator keyword options
-    (e.g. ``{'rbf': {'kernel': 'thin_plate_spline'}}``); ``lower``/``upper``: the scaling box."""
+    (e.g. ``{'rbf': {'kernel': 'thin_plate_spline'}}``); ``lower``/``upper``: the scaling box;
+    ``share``: an output that is an affine image of another (:func:`affine_twins`) keeps that one's
+    searched hyper-parameters (``shared_`` names them after :meth:`fit`)."""
 
     def __init__(
         self,
@@ -92,11 +127,13 @@ class SurfaceSet:
         options: Mapping[str, Mapping[str, Any]] | None = None,
         lower: np.ndarray | None = None,
         upper: np.ndarray | None = None,
+        share: bool = True,
     ) -> None:
         self.methods = methods
         self.options = options
         self.lower = lower
         self.upper = upper
+        self.share = share
 
     def fit(
         self,
@@ -127,7 +164,15 @@ class SurfaceSet:
             )
             for name in self.outputs_
         ]
-        self.surfaces_ = dict(zip(self.outputs_, run_fits(tasks, runner), strict=True))
+        twins = affine_twins(tasks) if self.share else {}
+        primary = [i for i in range(len(tasks)) if i not in twins]
+        fitted = dict(zip(primary, run_fits([tasks[i] for i in primary], runner), strict=True))
+        for i, j in twins.items():  # the search of j, on the same standardised data: kept, refitted
+            source = fitted[j][0]
+            fitted[i] = fit_task(FitTask(X, tasks[i].y, tasks[i].method, {}, None, None, source))
+        self.surfaces_ = {name: fitted[i][0] for i, name in enumerate(self.outputs_)}
+        self.fit_cpu_s_ = {name: fitted[i][1] for i, name in enumerate(self.outputs_)}
+        self.shared_ = {self.outputs_[i]: self.outputs_[j] for i, j in twins.items()}
         self.n_features_in_ = X.shape[1]
         return self
 
@@ -172,7 +217,8 @@ class SurfaceSet:
         added close together (along a Pareto front) can make the matrix of long-range correlations
         near singular, and the interpolant then oscillates between them."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
-        new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper)
+        new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper,
+                         share=self.share)
         new.outputs_ = tuple(self.methods)
         new.surfaces_ = {
             name: self.surfaces_[name].refit(
@@ -218,7 +264,7 @@ class SurfaceSet:
         """The set as data: its options and its fitted surfaces (each stored by its own ``to_data``)."""
         return {
             "params": {"methods": dict(self.methods), "options": self.options, "lower": self.lower,
-                       "upper": self.upper},
+                       "upper": self.upper, "share": bool(self.share)},
             "outputs": list(self.outputs_),
             "surfaces": dict(self.surfaces_),
             "n_features_in": int(self.n_features_in_),

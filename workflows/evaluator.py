@@ -205,17 +205,33 @@ class Evaluator:
         """Wait until at least one submitted task is finished; return the finished outcomes."""
         return self.pool.collect()
 
-    def map(self, function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
+    def map(self, function: Callable[[Any], Any], items: list[Any],
+            done: Callable[[Any], None] | None = None) -> list[Any]:
         """``[function(item) for item in items]`` on the same workers as the evaluations (this process,
         the loky pool or the dask cluster), results in the order of ``items``; for pure, picklable
-        module-level functions (surface fits). An exception of a task is raised here."""
+        module-level functions (surface fits, deck builds). ``done(result)`` is called as each task
+        finishes (a progress bar). An exception of a task is raised here."""
+        tick = done or (lambda result: None)
         if len(items) <= 1 or (self.backend is None and self.jobs <= 1):
-            return [function(item) for item in items]
+            out = []
+            for item in items:
+                out.append(function(item))
+                tick(out[-1])
+            return out
         if self.backend is not None:
+            from distributed import as_completed
+
             client = self.dask_client()
-            return client.gather(client.map(function, items, pure=False))
+            futures = client.map(function, items, pure=False)
+            for future in as_completed(futures):
+                tick(future.result())
+            return client.gather(futures)
+        from concurrent.futures import as_completed
+
         pool = self.pool
         futures = [pool._pool().submit(function, item) for item in items]
+        for future in as_completed(futures):
+            tick(future.result())
         return [future.result() for future in futures]
 
     def dask_client(self):

@@ -23,6 +23,7 @@ import numpy as np
 
 from simulators.errors import InputError
 from workflows.campaign import Campaign, adapter_identity, evaluation_keys
+from workflows.decks import build_decks
 from workflows.design_space import DesignSpace
 from workflows.evaluator import AdapterRecipe, Evaluator, Outcome, Progress, interrupted, sigint_guard
 from workflows.steps import step_class
@@ -79,6 +80,7 @@ class Context:
             study.adapter.name, config, str(study.base_dir), str(study.file), self.identity
         )
         self._evaluator: Evaluator | None = None
+        self._decks_checked = False
         self.artifacts = ArtifactStore(self.results_dir, self.log)
 
     # -- lifetime -------------------------------------------------------------------------------------
@@ -159,6 +161,7 @@ class Context:
         simulated: set[str] = set()
         if not todo:
             return simulated
+        self._build_decks()
         progress = Progress(
             len(todo),
             label=f"{self.study.name}:{step}",
@@ -193,6 +196,12 @@ class Context:
             elapsed = time.perf_counter() - t0
             self.log(f"{step}: simulated {len(simulated)} design(s) ({failed} failed) in {elapsed:.1f} s")
         return simulated
+
+    def _build_decks(self) -> None:
+        """Before the first simulation of this run, the adapter's cached decks (:mod:`workflows.decks`)."""
+        if not self._decks_checked:
+            self._decks_checked = True
+            build_decks(self.adapter, self.evaluator, self.study.name, self.options, self.log, self.log_plain)
 
     def _claim_run_commit(
         self,
@@ -240,9 +249,18 @@ class Context:
         )
 
     # -- reading --------------------------------------------------------------------------------------
-    def map_tasks(self, function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
-        """``function`` over ``items`` on the evaluator's workers (:meth:`Evaluator.map`)."""
-        return self.evaluator.map(function, items)
+    def map_tasks(self, function: Callable[[Any], Any], items: list[Any], *, label: str | None = None,
+                  unit: str = "task") -> list[Any]:
+        """``function`` over ``items`` on the evaluator's workers (:meth:`Evaluator.map`); with
+        ``label``, a progress bar of the finished tasks."""
+        if label is None:
+            return self.evaluator.map(function, items)
+        progress = Progress(len(items), label=f"{self.study.name}:{label}", enabled=self.options.progress,
+                            log=None if self.options.quiet else self.log_plain, unit=unit)
+        try:
+            return self.evaluator.map(function, items, done=lambda result: progress.update("ok"))
+        finally:
+            progress.close()
 
     def records(self, *, status: str | None = None, step: str | None = None) -> list[Record]:
         """Stored evaluations of this study's current model (rows of an earlier adapter configuration,

@@ -19,6 +19,7 @@ class Progress:
         enabled: bool | None = None,
         log: Callable[[str], None] | None = None,
         log_every_s: float = 30.0,
+        unit: str = "eval",
     ) -> None:
         from tqdm import tqdm
 
@@ -30,7 +31,7 @@ class Progress:
         self._bar = tqdm(
             total=total,
             desc=label,
-            unit="eval",
+            unit=unit,
             file=sys.stderr,
             disable=disable,
             dynamic_ncols=True,

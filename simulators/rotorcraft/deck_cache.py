@@ -8,11 +8,12 @@ unchanged one is loaded. Directory: ``$ROTORSTUDY_CACHE_DIR`` or ``~/.cache/roto
 
 from __future__ import annotations
 
+import contextvars
 import hashlib
 import json
 import os
 import tempfile
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +47,35 @@ def _jsonable(value: Any) -> Any:
     raise TypeError(f"not serialisable in a deck definition: {type(value).__name__}")
 
 
+_PROBING: contextvars.ContextVar[bool] = contextvars.ContextVar("deck_cache_probing", default=False)
+
+
+class _Probed(Exception):
+    """Raised by :func:`cached_deck` while probing: whether the deck is missing, nothing loaded."""
+
+    def __init__(self, missing: bool) -> None:
+        super().__init__(missing)
+        self.missing = missing
+
+
+def cache_misses(functions: Sequence[Callable[..., Any]], args: Sequence[tuple]) -> list[bool]:
+    """Per ``function(*args)`` that asks :func:`cached_deck` for one deck: whether that deck is missing
+    from the cache. The functions run until their deck is asked for (its definition computed), then
+    stop: nothing is built or loaded. A function that asks for no deck counts as not missing."""
+    out = []
+    token = _PROBING.set(True)
+    try:
+        for function, arguments in zip(functions, args, strict=True):
+            try:
+                function(*arguments)
+                out.append(False)
+            except _Probed as probe:
+                out.append(probe.missing)
+    finally:
+        _PROBING.reset(token)
+    return out
+
+
 def cached_deck(kind: str, definition: Mapping[str, Any], build: Callable[[], dict[str, np.ndarray]]
                 ) -> dict[str, np.ndarray]:
     """Load the deck ``kind`` for ``definition`` from the cache, or ``build()`` it and store it.
@@ -53,6 +83,8 @@ def cached_deck(kind: str, definition: Mapping[str, Any], build: Callable[[], di
     Written atomically (temporary file then rename), so concurrent workers never read a half-written
     deck; two workers building the same deck at once both succeed and one file wins."""
     path = cache_dir() / f"{kind}-{definition_hash(definition)}.npz"
+    if _PROBING.get():
+        raise _Probed(not path.exists())
     if path.exists():
         with np.load(path, allow_pickle=False) as data:
             return {key: data[key] for key in data.files}

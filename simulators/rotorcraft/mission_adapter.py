@@ -160,6 +160,19 @@ class MissionAdapter(Adapter):
         self._mission_file = self._path("mission")
         self._ready = True
 
+    def deck_builds(self):
+        """The decks ``setup`` and the first simulations would build, where the cache misses them
+        (:func:`simulators.rotorcraft.deck_builds.mission_deck_builds`); none with ``decks: false``
+        but the noise database."""
+        from simulators.rotorcraft.deck_builds import mission_deck_builds
+
+        aircraft = self._load_aircraft()
+        builds = mission_deck_builds(aircraft, self._load_engine(self._engine_path(aircraft)),
+                                     self._load_noise_settings())
+        if not self._numerics()["decks"]:
+            builds = [b for b in builds if b.label.startswith("noise")]
+        return builds
+
     # ------------------------------------------------------------------------------ ports
     def inputs(self) -> dict[str, Port]:
         raw = getattr(self, "_raw_mission", None)

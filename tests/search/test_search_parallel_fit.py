@@ -70,3 +70,25 @@ def test_evaluator_map_keeps_the_order_and_raises_a_tasks_error(pool):
     assert Evaluator(None, jobs=1).map(abs, [-1, -2]) == [1, 2]
     with pytest.raises(ValueError, match="math domain"):
         pool.map(math.sqrt, [4.0, -1.0])
+
+
+def test_an_affine_twin_output_shares_the_search():
+    """CO2 = 3.16 x fuel: the same standardised data, so the same likelihood function of the
+    hyper-parameters; the twin is refitted with the first output's searched ones (no second search):
+    its likelihood there equals the first's, its predictions are 3.16 x the first's. Its own search
+    would stop elsewhere on the flat likelihood (COBYLA, tol 1e-4; measured here: theta within 5 %,
+    predictions within 1e-4 of the spread), which ``share_hyperparameters: false`` keeps."""
+    X, Y, lower, upper = _data()
+    one_start = {"kriging": {"n_start": 1}}
+    Y2 = {"fuel": Y["a"], "co2": 3.16 * Y["a"], "other": Y["a"] + 1e-3 * np.sin(7 * X[:, 0])}
+    methods = {"fuel": "kriging", "co2": "kriging", "other": "kriging"}
+    shared = SurfaceSet(methods=methods, options=one_start, lower=lower, upper=upper).fit(X, Y2)
+    assert shared.shared_ == {"co2": "fuel"}  # "other" is not an affine image: its own search
+    fuel, twin = shared.surfaces_["fuel"], shared.surfaces_["co2"]
+    assert twin.hyperparameters() == fuel.hyperparameters()
+    assert twin.models_[0].optimal_rlf_value == pytest.approx(fuel.models_[0].optimal_rlf_value, rel=1e-10)
+    probe = lower + np.random.default_rng(5).random((100, 3)) * (upper - lower)
+    np.testing.assert_allclose(twin.predict(probe), 3.16 * fuel.predict(probe), rtol=1e-10)
+    np.testing.assert_allclose(twin.loo_predictions(), 3.16 * fuel.loo_predictions(), rtol=1e-10)
+    apart = SurfaceSet(methods=methods, options=one_start, lower=lower, upper=upper, share=False).fit(X, Y2)
+    assert apart.shared_ == {} and apart.surfaces_["co2"].hyperparameters() != fuel.hyperparameters()

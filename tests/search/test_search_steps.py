@@ -67,7 +67,7 @@ def test_surrogate_entry_and_correlation(zdt_run):
     s = summary["steps"]["rsm"]
     assert s["n_train"] == 41 and s["outputs"]["f2"]["method"] == "kriging"
     assert s["outputs"]["f1"]["validation"]["rms_rel_error_pct"] < 1e-6  # f1 = x1 is linear: exact
-    assert s["outputs"]["f2"]["validation"]["n_points"] == 10
+    assert s["outputs"]["f2"]["validation"]["n_points"] == 41  # closed-form LOO: every point
     from workflows.campaign import Campaign
 
     with Campaign(results) as campaign:

@@ -99,9 +99,10 @@ class StepContext(Protocol):
     def records(self, *, status: str | None = None, step: str | None = None) -> list[Record]:
         """Stored evaluations of this study, optionally filtered."""
 
-    def map_tasks(self, function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
+    def map_tasks(self, function: Callable[[Any], Any], items: list[Any], *, label: str | None = None,
+                  unit: str = "task") -> list[Any]:
         """``[function(item) for item in items]`` on the evaluation workers (serial, loky or dask), in
-        order: for pure, picklable functions such as surface fits."""
+        order: for pure, picklable functions such as surface fits; ``label``: show a progress bar."""
 
     def artifact_dir(self, step_name: str) -> Path:
         """A directory of the campaign for a step's files (fitted surfaces, histories)."""

@@ -18,6 +18,10 @@ Options:
   same method and Kriging options as there keeps that step's trained correlation parameters (SMT
   ``hyper_opt='NoOp'``) instead of a new search: for surfaces refitted on the DOE plus a few searches'
   simulations, where a new COBYLA search on 700+ x 14 data takes minutes and moves little;
+- ``share_hyperparameters``: ``true`` (default): a Kriging / KPLS output that is an affine image of
+  another fitted by the same method and options (CO2 = 3.16 x fuel) keeps that output's searched
+  hyper-parameters instead of a second search of the same likelihood
+  (:func:`surrogates.surface_set.affine_twins`; ``shared_hyperparameters`` in the summary);
 - ``feasibility``: ``auto`` (default: when the data hold infeasible evaluations), ``true`` or ``false``:
   also fit a surface ``feasible`` (cubic RBF of 1 = ok, 0 = infeasible over both kinds of evaluation),
   so that searches can keep to the feasible region with the constraint ``"feasible >= 0.5"``.
@@ -34,6 +38,7 @@ is refitted only when the training data, the options or the ``hyperparameters_fr
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping
 from typing import Any
 
@@ -118,6 +123,7 @@ def build_surfaces(o: SurrogateOptions, lower: np.ndarray, upper: np.ndarray) ->
         options={"rbf": dict(o.rbf), "kriging": dict(o.kriging), "kpls": dict(o.kriging)},
         lower=lower,
         upper=upper,
+        share=o.share_hyperparameters,
     )
 
 
@@ -125,9 +131,11 @@ class SurrogateStep(Step):
     """Fit, validate and store one response surface per output; report the outputs' correlation."""
 
     kind = "surrogate"
-    version = "2"  # 2: Kriging leave-one-out in closed form on every point (was: refits of a subset)
+    # 2: Kriging leave-one-out in closed form on every point (was: refits of a subset); affine twins
+    version = "2"
     upstream = ("hyperparameters_from",)
-    artifact_shape = {"surfaces": SurfaceSet, "quality": dict, "correlation": dict}
+    artifact_shape = {"surfaces": SurfaceSet, "quality": dict, "correlation": dict,
+                      "shared_hyperparameters": dict, "timings": dict}
 
     @classmethod
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> SurrogateOptions:
@@ -153,19 +161,28 @@ class SurrogateStep(Step):
             kept = surfaces.keepable(source)
 
         def fit() -> dict[str, Any]:
-            fitted = surfaces.fit(X, Y, keep_from=source, keep=kept, runner=ctx.map_tasks)
+            def runner(function, items):
+                return ctx.map_tasks(function, items, label=f"{self.name}:fits", unit="surface")
+
+            wall = time.perf_counter()
+            fitted = surfaces.fit(X, Y, keep_from=source, keep=kept, runner=runner)
             if with_feasibility:
                 add_feasibility(fitted, XF, flag)
+            timings = {"fit_wall_s": time.perf_counter() - wall, "fit_cpu_s": dict(fitted.fit_cpu_s_)}
+            cpu = time.process_time()
             quality = (
                 {n: r.as_dict() for n, r in fitted.validate(kriging_max_points=o.kriging_loo_points).items()}
                 if o.validation == "loo"
                 else {}
             )
+            timings["loo_cpu_s"], cpu = time.process_time() - cpu, time.process_time()
+            matrix = correlation(Y, o.strong_correlation)
+            timings["correlation_cpu_s"] = time.process_time() - cpu
             save(fitted, ctx.artifact_dir(self.name) / "surfaces")
-            ctx.log(f"{self.name}: fitted {len(o.outputs)} surface(s) on {len(X)} designs")
-            return {
-                "surfaces": fitted, "quality": quality, "correlation": correlation(Y, o.strong_correlation)
-            }
+            ctx.log(f"{self.name}: fitted {len(o.outputs)} surface(s) on {len(X)} designs in "
+                    f"{timings['fit_wall_s']:.1f} s")
+            return {"surfaces": fitted, "quality": quality, "correlation": matrix,
+                    "shared_hyperparameters": dict(fitted.shared_), "timings": timings}
 
         training = {"X": X, "Y": Y, "feasibility": (XF, flag) if with_feasibility else None}
         saved, digest = ctx.cached(self, fit, extra=training, reused="surfaces unchanged, reused")
@@ -193,6 +210,8 @@ class SurrogateStep(Step):
             "correlation": saved["correlation"],
             "hyperparameters_from": o.hyperparameters_from,
             "kept_hyperparameters": sorted(kept),
+            "shared_hyperparameters": saved["shared_hyperparameters"],
+            "timings": saved["timings"],  # of the fit that made the artifact (CPU per output, LOO)
             "feasibility_surface": "feasible" in surfaces.surfaces_,
             "n_feasibility_data": int(len(XF)) if with_feasibility else 0,
         }

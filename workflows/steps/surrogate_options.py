@@ -35,6 +35,7 @@ class SurrogateOptions:
     strong_correlation: float = 0.95
     feasibility: str = "auto"
     hyperparameters_from: str | None = None
+    share_hyperparameters: bool = True
 
 
 class RBFOptions(Schema):
@@ -82,6 +83,7 @@ class SurrogateSchema(Schema):
     strong_correlation: real(gt=0.0, le=1.0) = 0.95
     feasibility: Literal["auto"] | Flag = "auto"
     hyperparameters_from: Text | None = None
+    share_hyperparameters: Flag = True
 
     @model_validator(mode="after")
     def _against_the_study(self, info: ValidationInfo):
@@ -135,6 +137,7 @@ class SurrogateSchema(Schema):
             float(self.strong_correlation),
             {True: "true", False: "false"}.get(self.feasibility, "auto"),
             self.hyperparameters_from,
+            self.share_hyperparameters,
         )
 
 

@@ -251,10 +251,15 @@ class RotorDeck:
     def ground(self) -> _Table:
         """The in-ground-effect deck (built or loaded on first use)."""
         if self._ground is None:
-            ac = self.aircraft
-            self._ground = _Table(cached_deck("rotor-ground", _definition(ac, "ground"),
-                                              lambda: build_deck(ac, ground_deck_axes(ac))))
+            self._ground = self.ground_table(self.aircraft)
         return self._ground
+
+    @staticmethod
+    def ground_table(ac: Aircraft) -> _Table:
+        """The in-ground-effect deck of ``ac``, built or loaded (on its own: the pipeline builds the
+        two decks of an aircraft at once, :mod:`simulators.rotorcraft.deck_builds`)."""
+        return _Table(cached_deck("rotor-ground", _definition(ac, "ground"),
+                                  lambda: build_deck(ac, ground_deck_axes(ac))))
 
     def lookup(self, mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m):
         """The ``PowerModel.power_required`` dictionary for 1-D arrays of conditions."""

@@ -92,3 +92,16 @@ def test_an_affine_twin_output_shares_the_search():
     np.testing.assert_allclose(twin.loo_predictions(), 3.16 * fuel.loo_predictions(), rtol=1e-10)
     apart = SurfaceSet(methods=methods, options=one_start, lower=lower, upper=upper, share=False).fit(X, Y2)
     assert apart.shared_ == {} and apart.surfaces_["co2"].hyperparameters() != fuel.hyperparameters()
+
+
+def test_fits_on_a_dask_cluster_equal_serial_fits_to_the_bit():
+    """``--backend dask://``: the same tasks on a dask cluster's workers, the same surfaces."""
+    from workflows.dask_pool import local_cluster
+
+    X, Y, lower, upper = _data()
+    probe = lower + np.random.default_rng(4).random((200, 3)) * (upper - lower)
+    serial = _set(lower, upper).fit(X, Y)
+    with local_cluster(2) as cluster, Evaluator(None, backend=cluster.scheduler_address) as dask:
+        assert dask.map(abs, [-3, 2, -1]) == [3, 2, 1]
+        on_dask = _set(lower, upper).fit(X, Y, runner=dask.map)
+    _same(serial, on_dask, probe)

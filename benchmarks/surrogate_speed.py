@@ -60,9 +60,6 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--refits", type=int, default=3, help="former-LOO refits measured per Kriging output")
     args = parser.parse_args()
-    from threadpoolctl import threadpool_limits
-
-    threadpool_limits(limits=1, user_api="blas")  # as the step's fits (surrogates.surface_set.fit_task)
     study = load_study(args.study)
     spec = next(s for s in study.pipeline if s.name == args.step)
     o = spec.options

@@ -22,6 +22,7 @@ import numpy as np
 from surrogates.kriging_loo import loo_closed_form
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
+from surrogates.threads import training_threads
 
 
 class KrigingSurface(Surface):
@@ -146,7 +147,8 @@ class KrigingSurface(Surface):
             model = self._model(theta0, hyper_opt, value)
             model.set_training_values(X_unit, y)
             try:
-                model.train()
+                with training_threads():  # the same computation wherever it runs (surrogates.threads)
+                    model.train()
                 return model, float(model.options["nugget"])
             except (RuntimeError, np.linalg.LinAlgError, ValueError) as error:
                 current = float(model.options["nugget"])

@@ -18,6 +18,7 @@ from scipy.spatial.distance import cdist
 
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
+from surrogates.threads import training_threads
 from surrogates.validation import loo_by_refit
 
 #: kernels of scipy's RBFInterpolator, as functions of r = epsilon * distance (scipy's definitions)
@@ -87,6 +88,10 @@ class RBFSurface(Surface):
         return self
 
     def _build(self) -> None:
+        with training_threads():  # the same computation wherever it runs (surrogates.threads)
+            self._interpolate()
+
+    def _interpolate(self) -> None:
         self.model_ = RBFInterpolator(
             self.X_unit_, self.y_, kernel=self.kernel, epsilon=self._epsilon(), degree=self.degree,
             smoothing=self.smoothing,

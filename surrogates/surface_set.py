@@ -16,6 +16,7 @@ import numpy as np
 from surrogates.kriging import KrigingSurface
 from surrogates.rbf import RBFSurface
 from surrogates.surface import Surface
+from surrogates.threads import training_threads
 from surrogates.validation import ValidationReport, leave_one_out
 
 #: method name -> estimator class (``kpls`` is Kriging with ``kind='KPLS'``)
@@ -55,14 +56,11 @@ class FitTask:
 
 def fit_task(task: FitTask) -> tuple[Surface, float]:
     """The fitted surface of ``task`` and the CPU seconds of its fit (module-level, so that a process
-    pool can run it). BLAS is held to one thread wherever it runs: the parallelism is over outputs,
-    and the same thread count makes a fit in a worker the same computation, to the bit, as one here."""
+    pool can run it); the same BLAS threads wherever it runs (:mod:`surrogates.threads`)."""
     import time
 
-    from threadpoolctl import threadpool_limits
-
     start = time.process_time()
-    with threadpool_limits(limits=1, user_api="blas"):
+    with training_threads():
         if task.kept is not None:
             surface = task.kept.refit(task.X, task.y)
         else:

@@ -1,7 +1,7 @@
 """Surfaces fitted in parallel on the evaluator's workers are the serial ones, to the bit (issue 16).
 
-Each output's fit is one task (:func:`surrogates.surface_set.fit_task`, one BLAS thread wherever it
-runs), handed to the evaluator's loky pool by :meth:`workflows.evaluator.Evaluator.map`; the set, its
+Each output's fit is one task (:func:`surrogates.surface_set.fit_task`, the same BLAS threads wherever
+it runs), handed to the evaluator's loky pool by :meth:`workflows.evaluator.Evaluator.map`; the set, its
 predictions, hyper-parameters and leave-one-out values must equal those of the serial fit exactly.
 """
 

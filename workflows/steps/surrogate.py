@@ -27,8 +27,9 @@ Options:
   so that searches can keep to the feasible region with the constraint ``"feasible >= 0.5"``.
 
 The outputs are fitted in parallel on the study's evaluation workers (``ctx.map_tasks``: serial with
-``--jobs 1``, the loky pool, or the dask cluster of ``--backend``), each fit with one BLAS thread, so
-that the surfaces are the same, to the bit, whatever the workers.
+``--jobs 1``, the loky pool, or the dask cluster of ``--backend``), each fit with the same number of
+BLAS threads (:mod:`surrogates.threads`), so that the surfaces are the same, to the bit, whatever the
+workers.
 
 The fitted :class:`surrogates.surface_set.SurfaceSet` is the step's artifact (also written alone to
 ``artifacts/<step>/surfaces.json`` and ``.npz``, readable with :func:`surrogates.persistence.load`); it

@@ -7,7 +7,8 @@ space's bounds)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -15,6 +16,7 @@ import numpy as np
 from surrogates.kriging import KrigingSurface
 from surrogates.rbf import RBFSurface
 from surrogates.surface import Surface
+from surrogates.threads import training_threads
 from surrogates.validation import ValidationReport, leave_one_out
 
 #: method name -> estimator class (``kpls`` is Kriging with ``kind='KPLS'``)
@@ -31,11 +33,90 @@ def make_surface(method: str, options: Mapping[str, Any] | None, lower: np.ndarr
     return METHODS[method](**opts, lower=lower, upper=upper)
 
 
+Runner = Callable[[Callable[[Any], Any], list[Any]], list[Any]]
+
+
+@dataclass(frozen=True)
+class FitTask:
+    """One output's fit: a fresh surface of ``method`` / ``options``, or ``kept`` (a fitted surface)
+    refitted with its hyper-parameters kept."""
+
+    X: np.ndarray
+    y: np.ndarray
+    method: str
+    options: Mapping[str, Any]
+    lower: np.ndarray | None
+    upper: np.ndarray | None
+    kept: Surface | None = None
+
+    def cost(self) -> int:
+        """A rank of the expected fit time: a hyper-parameter search first, a fixed refit next."""
+        return 0 if self.method == "rbf" else 1 if self.kept is not None else 2
+
+
+def fit_task(task: FitTask) -> tuple[Surface, float]:
+    """The fitted surface of ``task`` and the CPU seconds of its fit (module-level, so that a process
+    pool can run it); the same BLAS threads wherever it runs (:mod:`surrogates.threads`)."""
+    import time
+
+    start = time.process_time()
+    with training_threads():
+        if task.kept is not None:
+            surface = task.kept.refit(task.X, task.y)
+        else:
+            fresh = make_surface(task.method, dict(task.options), task.lower, task.upper)
+            surface = fresh.fit(task.X, task.y)
+    return surface, time.process_time() - start
+
+
+def run_fits(tasks: list[FitTask], runner: Runner | None) -> list[tuple[Surface, float]]:
+    """(surface, fit CPU seconds) of ``tasks`` in their order, fitted by ``runner`` (the costliest
+    handed out first)."""
+    order = sorted(range(len(tasks)), key=lambda i: -tasks[i].cost())
+    done = (runner or _serial)(fit_task, [tasks[i] for i in order])
+    out: list[tuple[Surface, float]] = [None] * len(tasks)  # type: ignore[list-item]
+    for i, result in zip(order, done, strict=True):
+        out[i] = result
+    return out
+
+
+def affine_twins(tasks: list[FitTask], tol: float = 1e-12) -> dict[int, int]:
+    """Fresh Kriging / KPLS fits whose outputs are an affine image of an earlier one's (same method and
+    options, standardised values equal within ``tol``, either sign): ``{index: earlier index}``. Their
+    likelihood is the same function of the hyper-parameters (Kriging standardises the outputs), so
+    the earlier search's hyper-parameters are theirs: e.g. CO2 = 3.16 x fuel (a constant emission
+    index). They are refitted with them kept instead of searched again."""
+    def standard(y: np.ndarray) -> np.ndarray | None:
+        spread = y.std(ddof=1) if y.size > 1 else 0.0
+        return (y - y.mean()) / spread if spread > 0 else None
+
+    seen: list[tuple[int, np.ndarray]] = []
+    twins: dict[int, int] = {}
+    for i, task in enumerate(tasks):
+        z = standard(task.y) if task.method != "rbf" and task.kept is None else None
+        if z is None:
+            continue
+        for j, zj in seen:
+            same = tasks[j].method == task.method and tasks[j].options == task.options
+            if same and min(np.abs(z - zj).max(), np.abs(z + zj).max()) <= tol:
+                twins[i] = j
+                break
+        else:
+            seen.append((i, z))
+    return twins
+
+
+def _serial(function: Callable[[Any], Any], items: list[Any]) -> list[Any]:
+    return [function(item) for item in items]
+
+
 class SurfaceSet:
     """One fitted surface per output name.
 
     ``methods``: output -> method name; ``options``: method name -> estimator keyword options
-    (e.g. ``{'rbf': {'kernel': 'thin_plate_spline'}}``); ``lower``/``upper``: the scaling box."""
+    (e.g. ``{'rbf': {'kernel': 'thin_plate_spline'}}``); ``lower``/``upper``: the scaling box;
+    ``share``: an output that is an affine image of another (:func:`affine_twins`) keeps that one's
+    searched hyper-parameters (``shared_`` names them after :meth:`fit`)."""
 
     def __init__(
         self,
@@ -44,11 +125,13 @@ class SurfaceSet:
         options: Mapping[str, Mapping[str, Any]] | None = None,
         lower: np.ndarray | None = None,
         upper: np.ndarray | None = None,
+        share: bool = True,
     ) -> None:
         self.methods = methods
         self.options = options
         self.lower = lower
         self.upper = upper
+        self.share = share
 
     def fit(
         self,
@@ -57,22 +140,37 @@ class SurfaceSet:
         *,
         keep_from: SurfaceSet | None = None,
         keep: tuple[str, ...] | list[str] = (),
+        runner: Runner | None = None,
     ) -> SurfaceSet:
         """Fit every output of ``methods`` on designs ``X`` (n, d) and outputs ``Y[name]`` (n,).
         ``keep``: outputs whose surfaces are ``keep_from``'s refitted with their learned
-        hyper-parameters kept (:meth:`Surface.refit`: no new search)."""
+        hyper-parameters kept (:meth:`Surface.refit`: no new search). ``runner(function, items)``:
+        how the independent fits run (default: one after the other here; a step passes its
+        evaluator's pool); each fit is the same computation wherever it runs."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
         self.outputs_ = tuple(self.methods)
-        self.surfaces_ = {}
         opts = self.options or {}
-        for name in self.outputs_:
-            y = np.asarray(Y[name], dtype=float)
-            if keep_from is not None and name in keep:
-                self.surfaces_[name] = keep_from.surfaces_[name].refit(X, y)
-                continue
-            method = self.methods[name]
-            surface = make_surface(method, dict(opts.get(method) or {}), self.lower, self.upper)
-            self.surfaces_[name] = surface.fit(X, y)
+        tasks = [
+            FitTask(
+                X,
+                np.asarray(Y[name], dtype=float),
+                self.methods[name],
+                dict(opts.get(self.methods[name]) or {}),
+                self.lower,
+                self.upper,
+                keep_from.surfaces_[name] if keep_from is not None and name in keep else None,
+            )
+            for name in self.outputs_
+        ]
+        twins = affine_twins(tasks) if self.share else {}
+        primary = [i for i in range(len(tasks)) if i not in twins]
+        fitted = dict(zip(primary, run_fits([tasks[i] for i in primary], runner), strict=True))
+        for i, j in twins.items():  # the search of j, on the same standardised data: kept, refitted
+            source = fitted[j][0]
+            fitted[i] = fit_task(FitTask(X, tasks[i].y, tasks[i].method, {}, None, None, source))
+        self.surfaces_ = {name: fitted[i][0] for i, name in enumerate(self.outputs_)}
+        self.fit_cpu_s_ = {name: fitted[i][1] for i, name in enumerate(self.outputs_)}
+        self.shared_ = {self.outputs_[i]: self.outputs_[j] for i, j in twins.items()}
         self.n_features_in_ = X.shape[1]
         return self
 
@@ -117,7 +215,8 @@ class SurfaceSet:
         added close together (along a Pareto front) can make the matrix of long-range correlations
         near singular, and the interpolant then oscillates between them."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
-        new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper)
+        new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper,
+                         share=self.share)
         new.outputs_ = tuple(self.methods)
         new.surfaces_ = {
             name: self.surfaces_[name].refit(
@@ -163,7 +262,7 @@ class SurfaceSet:
         """The set as data: its options and its fitted surfaces (each stored by its own ``to_data``)."""
         return {
             "params": {"methods": dict(self.methods), "options": self.options, "lower": self.lower,
-                       "upper": self.upper},
+                       "upper": self.upper, "share": bool(self.share)},
             "outputs": list(self.outputs_),
             "surfaces": dict(self.surfaces_),
             "n_features_in": int(self.n_features_in_),

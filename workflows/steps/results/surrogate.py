@@ -40,6 +40,17 @@ class Correlation:
     threshold: float | None = omitted_if_none()
 
 
+@dataclass(frozen=True)
+class FitTimings:
+    """What the fit that made the artifact cost: wall time of the fits, CPU seconds per output, of the
+    leave-one-out validation and of the correlation matrix."""
+
+    fit_wall_s: float
+    fit_cpu_s: dict[str, float]
+    loo_cpu_s: float
+    correlation_cpu_s: float
+
+
 @dataclass(frozen=True, kw_only=True)
 class SurrogateResult(StepSummary):
     """The fitted surfaces: the steps whose evaluations trained them, ``n_train`` designs used and the
@@ -56,5 +67,8 @@ class SurrogateResult(StepSummary):
     correlation: Correlation
     hyperparameters_from: str | None
     kept_hyperparameters: list[str]
+    #: output -> the output whose hyper-parameter search it reuses (an affine twin, e.g. CO2 of fuel)
+    shared_hyperparameters: dict[str, str] | None = omitted_if_none()
+    timings: FitTimings | None = omitted_if_none()   # absent in entries written before it was recorded
     feasibility_surface: bool
     n_feasibility_data: int

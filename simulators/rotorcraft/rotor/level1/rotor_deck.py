@@ -271,9 +271,7 @@ class RotorDeck:
     def ground(self) -> _Table:
         """The in-ground-effect deck (built or loaded on first use)."""
         if self._ground is None:
-            ac = self.aircraft
-            self._ground = _Table(cached_deck("rotor-ground", _definition(ac, "ground"),
-                                              lambda: build_deck(ac, ground_deck_axes(ac))))
+            self._ground = self.ground_table(self.aircraft)
         return self._ground
 
     def _corrected(self, rows: np.ndarray, inside: np.ndarray, values: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -283,6 +281,13 @@ class RotorDeck:
     def _direct(self, *conditions) -> dict[str, np.ndarray]:
         """Direct trims of the conditions the deck does not cover."""
         return trim_conditions(self.aircraft, *conditions)
+
+    @staticmethod
+    def ground_table(ac: Aircraft) -> _Table:
+        """The in-ground-effect deck of ``ac``, built or loaded (on its own: the pipeline builds the
+        two decks of an aircraft at once, :mod:`simulators.rotorcraft.deck_builds`)."""
+        return _Table(cached_deck("rotor-ground", _definition(ac, "ground"),
+                                  lambda: build_deck(ac, ground_deck_axes(ac))))
 
     def lookup(self, mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m):
         """The ``PowerModel.power_required`` dictionary for 1-D arrays of conditions."""

@@ -183,7 +183,8 @@ def input_error(error: ValidationError, model: type[BaseModel], file: str | Path
         bounds = bounds or {k: ctx[k] for k in ("ge", "gt", "le", "lt") if k in ctx}
         expected = range_text(bounds, "an integer" if is_int else "a number")
         if bounds.get("ge") == 0 and isinstance(got, int | float) and got < 0:
-            expected = "a non-negative number" + (f" <= {_fmt(bounds['le'])}" if "le" in bounds else "")
+            what = "a non-negative integer" if is_int else "a non-negative number"
+            expected = what + (f" <= {_fmt(bounds['le'])}" if "le" in bounds else "")
     elif kind == "literal_error":
         expected = f"one of {ctx.get('expected', '')}".replace(" or ", ", ").replace("'", "")
     elif kind in ("too_short", "too_long"):

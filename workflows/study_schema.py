@@ -2,9 +2,10 @@
 ``outputs`` and the pipeline entries, with the documented limits (docs/study-files.md, "Limits").
 
 What needs the adapter (its declared inputs and outputs) or the step classes (each step's own
-options) is checked by :func:`workflows.study.load_study` after this schema; the step options stay
-parsed by the steps (``Step.parse_options``), so a pipeline entry here checks ``name``, ``step`` and the
-size options that bound memory. ``study schema`` exports :func:`study_json_schema` for editors.
+options) is checked by :func:`workflows.study.load_study` after this schema; the step options are
+validated by the steps (their ``options_model``, :mod:`workflows.steps.step_options`), so a pipeline
+entry here checks ``name``, ``step`` and the size options that bound memory. ``study schema`` exports
+the whole schema, step options included (:mod:`workflows.schema_export`).
 """
 
 from __future__ import annotations
@@ -129,11 +130,3 @@ class StudyFile(Schema):
                 raise input_error(key, f"at most {MAX_OPTIMISED_SAMPLES} samples with criterion "
                                   f"{criterion} (center allows {MAX_SAMPLES})", step.samples)
         return self
-
-
-def study_json_schema() -> dict[str, Any]:
-    """The JSON Schema (draft 2020-12) of study files, for editors (``study schema``)."""
-    schema = StudyFile.model_json_schema()
-    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-    schema["title"] = "rotorstudy study file"
-    return schema

@@ -62,7 +62,7 @@ CASES = [
     ("unknown step kind", ("step: doe", "step: frobnicate"), "pipeline.doe.step", "one of the step kinds"),
     ("step kind not text", ("step: doe", "step: [doe]"), "pipeline.doe.step", "one of the step kinds"),
     ("wrong option type", ("samples: 5", "samples: many"), "pipeline.doe.samples", "a positive integer"),
-    ("unknown step option", ("seed: 1", "seed: 1, sed: 2"), "pipeline.doe.sed", "doe options"),
+    ("unknown step option", ("seed: 1", "seed: 1, sed: 2"), "pipeline.doe.sed", "keys method, samples"),
     ("unknown output", ("  f: {units", "  g: {units"), "outputs.g", "an output of the adapter"),
     ("bad sense", ("sense: minimise", "sense: smaller"), "outputs.f.sense", "minimise, maximise"),
     ("missing variables", ("variables:", "variablez:"), "variablez", "one of the keys"),

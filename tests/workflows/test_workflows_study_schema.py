@@ -11,7 +11,7 @@ import pytest
 
 from simulators.data_file import load_yaml
 from workflows.cli import main
-from workflows.study_schema import study_json_schema
+from workflows.schema_export import study_json_schema
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = sorted((ROOT / "studies").glob("*.yaml"))
@@ -45,3 +45,39 @@ def test_the_json_schema_rejects_what_the_schema_rejects(edit):
     edit(data)
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(data, study_json_schema())
+
+
+@pytest.mark.parametrize("edit", [
+    lambda d: d["pipeline"][0].update(criterion="random"),        # doe: not a criterion
+    lambda d: d["pipeline"][0].update(seed=-1),
+    lambda d: d["pipeline"][0].update(sed=2),                     # doe: unknown option
+    lambda d: d["pipeline"][0].pop("samples"),
+    lambda d: d["pipeline"].append({"name": "r", "step": "report", "formats": "html", "max_listed": -1}),
+    lambda d: d["pipeline"].append({"name": "r", "step": "report", "contour": {"resolution": 2}}),
+    lambda d: d["pipeline"].append({"name": "m", "step": "pareto_model", "kernel": "cubic"}),  # no pareto
+    lambda d: d["pipeline"].append({"name": "s", "step": "sensitivity", "method": "fast"}),
+    lambda d: d["pipeline"].append({"name": "u", "step": "uncertainty", "samples": 1}),
+])
+def test_the_json_schema_checks_the_options_of_each_step(edit):
+    """Each step kind's options are a member of a union discriminated by ``step``: the schema rejects
+    what the step's options model rejects on its own (checks against the study stay in the loader)."""
+    data = load_yaml(ROOT / "studies" / "police.yaml").data
+    assert data["pipeline"][0]["step"] == "doe"
+    jsonschema.validate(data, study_json_schema())
+    edit(data)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(data, study_json_schema())
+
+
+def test_every_step_with_an_options_model_has_its_own_schema_member():
+    from workflows.steps import options_models
+
+    schema = study_json_schema()
+    mapping = schema["properties"]["pipeline"]["anyOf"][0]["items"]["discriminator"]["mapping"]
+    assert set(mapping) == set(options_models())
+    for kind, model in options_models().items():
+        member = schema["$defs"][mapping[kind].rsplit("/", 1)[1]]
+        if model is not None:
+            assert member["properties"]["step"]["const"] == kind
+            assert member["additionalProperties"] is False
+            assert set(model.model_fields) - {"literal"} <= set(member["properties"])

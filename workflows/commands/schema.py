@@ -1,6 +1,7 @@
 """``study schema [--output FILE]``: the JSON Schema of study files (from the pydantic models of
-:mod:`workflows.study_schema`), for editors that complete and check YAML against a schema (e.g. the
-YAML language server: ``# yaml-language-server: $schema=study.schema.json``)."""
+:mod:`workflows.study_schema` and of every step's options, :mod:`workflows.schema_export`), for
+editors that complete and check YAML against a schema (e.g. the YAML language server:
+``# yaml-language-server: $schema=study.schema.json``)."""
 
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from workflows.study_schema import study_json_schema
+    from workflows.schema_export import study_json_schema
 
     text = json.dumps(study_json_schema(), indent=2) + "\n"
     if args.output is None:

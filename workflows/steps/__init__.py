@@ -30,3 +30,9 @@ def step_classes() -> dict[str, type[Step]]:
 def step_class(kind: str) -> type[Step] | None:
     """The step class for ``kind``, or ``None`` if that step is not built."""
     return step_classes().get(kind)
+
+
+def options_models() -> dict[str, type | None]:
+    """Step kind -> the pydantic model of its options (``None``: the step parses its options itself),
+    the registry ``study schema`` exports (:mod:`workflows.schema_export`)."""
+    return {kind: cls.options_model for kind, cls in sorted(step_classes().items())}

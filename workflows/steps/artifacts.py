@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from pydantic import BaseModel
 
 from simulators.errors import InputError
 from surrogates.codec import CodecError
@@ -42,9 +43,9 @@ class ArtifactRefused(Exception):
 
 
 def canonical_json(value: Any) -> str:
-    """``value`` as canonical JSON: sorted keys, no whitespace; dataclasses as their fields, tuples as
-    lists, numpy scalars as numbers, arrays as the SHA-256 of their bytes with dtype and shape,
-    non-finite floats as strings."""
+    """``value`` as canonical JSON: sorted keys, no whitespace; dataclasses and pydantic models as
+    their fields, tuples as lists, numpy scalars as numbers, arrays as the SHA-256 of their bytes with
+    dtype and shape, non-finite floats as strings."""
     return json.dumps(_canonical(value), sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
@@ -61,6 +62,8 @@ def _canonical(value: Any) -> Any:
         data = np.ascontiguousarray(value)
         return {"sha256": hashlib.sha256(data.tobytes()).hexdigest(), "dtype": str(data.dtype),
                 "shape": list(data.shape)}
+    if isinstance(value, BaseModel):     # validated options: their fields, like a dataclass's
+        return {name: _canonical(getattr(value, name)) for name in type(value).model_fields}
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {f.name: _canonical(getattr(value, f.name)) for f in dataclasses.fields(value)}
     if isinstance(value, Mapping):

@@ -2,8 +2,9 @@
 
 A study's ``pipeline:`` is a list of steps, each ``{name: NAME, step: KIND, ...options}``; a step may
 refer to earlier steps by name (e.g. ``optimise`` names the ``surrogate`` step whose surfaces it
-searches). Loading a study calls ``parse_options`` of every step before anything is simulated;
-running it calls ``run`` in pipeline order with a :class:`StepContext`.
+searches). Loading a study validates every step's options (its ``options_model``, or its own
+``parse_options``) before anything is simulated; running it calls ``run`` in pipeline order with a
+:class:`StepContext`.
 
 Rules every step follows:
 - every simulation goes through ``ctx.evaluate`` (cached, resumable, parallel); a step never calls an
@@ -24,6 +25,8 @@ from pathlib import Path
 from typing import Any, ClassVar, Protocol
 
 import numpy as np
+
+from simulators.data_file import validate
 
 
 @dataclass(frozen=True)
@@ -136,6 +139,9 @@ class Step(ABC):
     # edited results folder) is refused like an undecodable one: recomputed by ``study run``, one line
     # elsewhere (:func:`workflows.steps.artifacts.shape_problem`)
     artifact_shape: ClassVar[type | Mapping[str, type | tuple[type, ...]] | None] = None
+    # the pydantic model of the step's options (a :class:`workflows.steps.step_options.StepOptions`):
+    # the default :meth:`parse_options` validates with it, and ``study schema`` exports it
+    options_model: ClassVar[type | None] = None
 
     def __init__(self, name: str, options: Any) -> None:
         self.name = name
@@ -166,12 +172,17 @@ class Step(ABC):
         }
 
     @classmethod
-    @abstractmethod
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> Any:
-        """Validate the raw options of this step and return them as a frozen dataclass.
+        """Validate the raw options of this step (without ``name`` and ``step``) and return them frozen.
 
-        Raise :class:`simulators.errors.InputError` with ``where.file`` and a key path under
-        ``where.key`` (e.g. ``pipeline.doe.samples``) naming what was expected."""
+        The default validates them with :attr:`options_model` (its validators read ``where`` from the
+        validation context: :func:`workflows.steps.step_options.where`). A step without a model
+        overrides this and raises :class:`simulators.errors.InputError` with ``where.file`` and a key
+        path under ``where.key`` (e.g. ``pipeline.doe.samples``) naming what was expected."""
+        if cls.options_model is None:
+            raise NotImplementedError(f"step {cls.kind}: no options_model and no parse_options")
+        return validate(cls.options_model, dict(raw or {}), where.file, key=where.key,
+                        context={"where": where})
 
     @abstractmethod
     def run(self, ctx: StepContext) -> dict[str, Any]:

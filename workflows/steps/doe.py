@@ -13,32 +13,27 @@ correlation; default maximin), ``seed`` (integer, default 1), ``baseline`` (defa
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
-from simulators.errors import InputError
-from workflows.steps.base import OptionContext, Step, StepContext
+from simulators.schema_types import Flag, integer
+from workflows.steps.base import Step, StepContext
+from workflows.steps.step_options import StepOptions
+from workflows.study_schema import MAX_SAMPLES
 
 CRITERIA = ("maximin", "ese", "center", "centermaximin", "correlation")
-_KEYS = ("method", "samples", "criterion", "seed", "baseline")
 
 
-@dataclass(frozen=True)
-class DoeOptions:
-    """Validated options of a ``doe`` step."""
+class DoeOptions(StepOptions):
+    """Validated options of a ``doe`` step (the plan's size limits: :class:`workflows.study_schema.
+    StudyFile`, which knows the number of variables)."""
 
-    method: str = "lhs"
-    samples: int = 100
-    criterion: str = "maximin"
-    seed: int = 1
-    baseline: bool = True
-
-
-def _integer(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
+    method: Literal["lhs"] = "lhs"
+    samples: integer(1, MAX_SAMPLES, description="the number of LHS samples (a positive integer)")
+    criterion: Literal[CRITERIA] = "maximin"
+    seed: integer(0, description="a non-negative integer") = 1
+    baseline: Flag = True
 
 
 def lhs_unit_plan(n_samples: int, dimension: int, *, criterion: str, seed: int) -> np.ndarray:
@@ -53,34 +48,7 @@ class DoeStep(Step):
     """Latin-hypercube DOE plus the baseline; summary: requested / evaluated / cached / failed."""
 
     kind = "doe"
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> DoeOptions:
-        for key in raw:
-            if key not in _KEYS:
-                raise InputError(
-                    where.file, f"{where.key}.{key}", f"one of the doe options {', '.join(_KEYS)}", got=key
-                )
-        method = raw.get("method", "lhs")
-        if method != "lhs":
-            raise InputError(where.file, f"{where.key}.method", "lhs", got=method)
-        if "samples" not in raw:
-            raise InputError(where.file, f"{where.key}.samples", "the number of LHS samples (missing)")
-        samples = raw["samples"]
-        if not _integer(samples) or samples < 1:
-            raise InputError(where.file, f"{where.key}.samples", "a positive integer", got=samples)
-        criterion = raw.get("criterion", "maximin")
-        if criterion not in CRITERIA:
-            raise InputError(
-                where.file, f"{where.key}.criterion", f"one of {', '.join(CRITERIA)}", got=criterion
-            )
-        seed = raw.get("seed", 1)
-        if not _integer(seed) or seed < 0:
-            raise InputError(where.file, f"{where.key}.seed", "a non-negative integer", got=seed)
-        baseline = raw.get("baseline", True)
-        if not isinstance(baseline, bool):
-            raise InputError(where.file, f"{where.key}.baseline", "true or false", got=baseline)
-        return DoeOptions(method, int(samples), criterion, int(seed), baseline)
+    options_model = DoeOptions
 
     def plan(self, ctx: StepContext) -> np.ndarray:
         """The designs this step asks for, in design units: the baseline first (if on), then the LHS."""

@@ -19,25 +19,34 @@ fail this check).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
+from pydantic import ValidationInfo, model_validator
 
 from simulators.errors import InputError
+from simulators.schema_types import Text
 from surrogates.validation import relative_error_pct, rms
 from workflows.search.pareto_model import ParetoModel
 from workflows.steps.artifacts import earlier_artifact
-from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.optimise import unknown_keys
+from workflows.steps.base import Step, StepContext
 from workflows.steps.pareto import load_front
+from workflows.steps.step_options import StepOptions, earlier_step, where
 from workflows.steps.surrogate import load_surfaces
 
 
-@dataclass(frozen=True)
-class ParetoModelOptions:
-    pareto: str
-    kernel: str = "cubic"
+class ParetoModelOptions(StepOptions):
+    """``pareto``: the earlier pareto step whose front is modelled; ``kernel``: the 1-D RBF kernel."""
+
+    pareto: Text
+    kernel: Literal["linear", "thin_plate_spline", "cubic", "quintic"] = "cubic"
+
+    @model_validator(mode="after")
+    def _an_earlier_pareto_step(self, info: ValidationInfo):
+        context = where(info)
+        if context is not None:
+            earlier_step("pareto", self.pareto, context, "pareto")
+        return self
 
 
 class ParetoModelStep(Step):
@@ -45,25 +54,7 @@ class ParetoModelStep(Step):
     version = "3"
     upstream = ("pareto",)
     artifact_shape = ParetoModel
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> ParetoModelOptions:
-        unknown_keys(raw, ("pareto", "kernel"), where, "pareto_model")
-        pareto = raw.get("pareto")
-        if not isinstance(pareto, str) or where.earlier_steps.get(pareto) != "pareto":
-            earlier = [n for n, k in where.earlier_steps.items() if k == "pareto"]
-            raise InputError(
-                where.file,
-                f"{where.key}.pareto",
-                f"an earlier pareto step ({', '.join(earlier) or 'none'})",
-                got=pareto,
-            )
-        kernel = raw.get("kernel", "cubic")
-        if kernel not in ("linear", "thin_plate_spline", "cubic", "quintic"):
-            raise InputError(
-                where.file, f"{where.key}.kernel", "linear, thin_plate_spline, cubic or quintic", got=kernel
-            )
-        return ParetoModelOptions(pareto, kernel)
+    options_model = ParetoModelOptions
 
     def run(self, ctx: StepContext) -> dict[str, Any]:
         o: ParetoModelOptions = self.options

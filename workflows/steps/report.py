@@ -12,78 +12,71 @@ Options (all optional)::
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
-from simulators.errors import InputError
-from workflows.report.export import FORMATS, parse_formats
+from pydantic import BeforeValidator, Field, ValidationInfo, model_validator
+
+from simulators.schema_types import NonEmptyText, Text, input_error, integer
+from workflows.report.export import FORMATS
 from workflows.report.sections import ContourSpec, ReportOptions
-from workflows.steps.base import OptionContext, Step, StepContext
-
-_KEYS = ("formats", "out", "contour", "max_listed")
-
-
-@dataclass(frozen=True)
-class ReportStepOptions:
-    formats: tuple[str, ...] = FORMATS
-    out: str = "report"
-    report: ReportOptions = ReportOptions()
+from workflows.steps.base import Step, StepContext
+from workflows.steps.step_options import StepOptions, known_names, where
 
 
-def parse_contour(raw: Any, where: OptionContext) -> ContourSpec:
-    """``contour: {output, x, y, resolution}``, checked against the study's outputs and variables."""
-    key = f"{where.key}.contour"
-    if raw is None:
-        return ContourSpec()
-    if not isinstance(raw, Mapping):
-        raise InputError(where.file, key, "a mapping with output, x, y", got=raw)
-    unknown = sorted(set(raw) - {"output", "x", "y", "resolution"})
-    if unknown:
-        raise InputError(where.file, f"{key}.{unknown[0]}", "one of output, x, y, resolution", got=unknown[0])
-    output = raw.get("output")
-    if output is not None and output not in where.outputs:
-        raise InputError(where.file, f"{key}.output", f"an output of the study ({', '.join(where.outputs)})",
-                         got=output)
-    for axis in ("x", "y"):
-        value = raw.get(axis)
-        if value is not None and value not in where.variables:
-            raise InputError(where.file, f"{key}.{axis}",
-                             f"a design variable ({', '.join(where.variables)})", got=value)
-    if raw.get("x") is not None and raw.get("x") == raw.get("y"):
-        raise InputError(where.file, f"{key}.y", "a variable other than x", got=raw.get("y"))
-    resolution = raw.get("resolution", 60)
-    if not isinstance(resolution, int) or isinstance(resolution, bool) or not 5 <= resolution <= 400:
-        raise InputError(where.file, f"{key}.resolution", "an integer from 5 to 400", got=resolution)
-    return ContourSpec(output, raw.get("x"), raw.get("y"), resolution)
+class ContourOptions(StepOptions):
+    """``contour:`` which response surface to draw over which two design variables (Fig. 7.4)."""
+
+    output: Text | None = None
+    x: Text | None = None
+    y: Text | None = None
+    resolution: integer(5, 400) = 60
+
+    @model_validator(mode="after")
+    def _against_the_study(self, info: ValidationInfo):
+        context = where(info)
+        if context is not None:
+            if self.output is not None:
+                known_names("output", [self.output], context.outputs, "an output of the study")
+            for axis in ("x", "y"):
+                if getattr(self, axis) is not None:
+                    known_names(axis, [getattr(self, axis)], context.variables, "a design variable")
+        if self.x is not None and self.x == self.y:
+            raise input_error("y", "a variable other than x", self.y)
+        return self
+
+
+def _formats(value: Any) -> Any:
+    """``formats``: a list or a comma-separated text of the report formats, each once."""
+    if not isinstance(value, list | tuple | str):
+        raise input_error("", f"a list of {', '.join(FORMATS)}", value)
+    items = [t.strip() for t in (value.split(",") if isinstance(value, str) else value)]
+    items = [t for t in items if t]
+    if not items or any(t not in FORMATS for t in items):
+        raise input_error("", f"a comma-separated list of {', '.join(FORMATS)}", value)
+    return tuple(dict.fromkeys(items))
+
+
+class ReportStepOptions(StepOptions):
+    """Options of the ``report`` step (module docstring); :attr:`report` the report's own options."""
+
+    formats: Annotated[tuple[str, ...], BeforeValidator(_formats),
+                       Field(description=f"a list of {', '.join(FORMATS)}")] = FORMATS
+    out: NonEmptyText = Field("report", description="a folder name")
+    contour: ContourOptions | None = None
+    max_listed: integer(0, description="a non-negative integer") = 50
+
+    @property
+    def report(self) -> ReportOptions:
+        c = self.contour or ContourOptions()
+        return ReportOptions(ContourSpec(c.output, c.x, c.y, c.resolution), self.max_listed)
 
 
 class ReportStep(Step):
     """Writes ``<campaign>/report/`` (HTML, Markdown, CSV/Parquet, PNG/SVG) from the campaign."""
 
     kind = "report"
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> ReportStepOptions:
-        raw = dict(raw or {})
-        unknown = sorted(set(raw) - set(_KEYS))
-        if unknown:
-            raise InputError(where.file, f"{where.key}.{unknown[0]}", f"one of {', '.join(_KEYS)}",
-                             got=unknown[0])
-        formats = raw.get("formats", list(FORMATS))
-        if not isinstance(formats, list | str):
-            raise InputError(where.file, f"{where.key}.formats", f"a list of {', '.join(FORMATS)}",
-                             got=formats)
-        formats = parse_formats(formats, file=where.file, key=f"{where.key}.formats")
-        out = raw.get("out", "report")
-        if not isinstance(out, str) or not out.strip():
-            raise InputError(where.file, f"{where.key}.out", "a folder name", got=out)
-        max_listed = raw.get("max_listed", 50)
-        if not isinstance(max_listed, int) or isinstance(max_listed, bool) or max_listed < 0:
-            raise InputError(where.file, f"{where.key}.max_listed", "a non-negative integer", got=max_listed)
-        return ReportStepOptions(formats, out, ReportOptions(parse_contour(raw.get("contour"), where),
-                                                             max_listed))
+    options_model = ReportStepOptions
 
     def run(self, ctx: StepContext) -> dict[str, Any]:
         from workflows.report.build import make_report, read_summary, records_with_steps, requesting_steps

@@ -16,18 +16,17 @@ one row per output and variable.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
 from surrogates.batch_predict import BatchPredictor
 from workflows.sensitivity.morris import MorrisResult, morris_design, morris_indices
-from workflows.sensitivity.options import SensitivityOptions, parse_sensitivity_options
+from workflows.sensitivity.options import SensitivityOptions
 from workflows.sensitivity.sobol import SobolResult, sobol_indices
 from workflows.sensitivity.table import write_indices_csv
 from workflows.steps.artifacts import require_fitted
-from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.base import Step, StepContext
 
 
 def run_sobol(ctx: StepContext, step: Step, o: SensitivityOptions) -> tuple[SobolResult, str]:
@@ -94,10 +93,7 @@ class SensitivityStep(Step):
     #: the artifact's key includes it: bump when the indices computed from the same inputs change
     version = "1"
     upstream = ("surrogate",)
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> SensitivityOptions:
-        return parse_sensitivity_options(raw, where)
+    options_model = SensitivityOptions
 
     def run(self, ctx: StepContext) -> dict[str, Any]:
         o: SensitivityOptions = self.options

@@ -18,7 +18,6 @@ outputs), ``percentiles`` (default [5, 95]).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -26,86 +25,8 @@ import numpy as np
 from simulators.errors import InputError
 from workflows.sensitivity.paired import UncertaintyResult
 from workflows.sensitivity.uncertain import latin_hypercube
-from workflows.steps.base import OptionContext, Step, StepContext
-
-_KEYS = ("designs", "reference", "samples", "seed", "outputs", "percentiles")
-_DESIGN_KINDS = ("optimise", "select")
-#: most rows of the Latin hypercube (each simulates every chosen design; docs/sensitivity.md)
-MAX_SAMPLES = 10_000
-
-
-@dataclass(frozen=True)
-class UncertaintyOptions:
-    designs: tuple[str, ...]
-    reference: str = "baseline"
-    samples: int = 20
-    seed: int = 1
-    outputs: tuple[str, ...] = ()
-    percentiles: tuple[float, float] = (5.0, 95.0)
-    literal: Mapping[str, Mapping[str, float]] = field(default_factory=dict)  # label -> given design
-
-
-def _literal(item: Mapping[str, Any], where: OptionContext, taken: set[str]) -> tuple[str, dict]:
-    """One ``{label: {variable: value, ...}}`` entry of ``designs`` (variables left out: baseline)."""
-    key = f"{where.key}.designs"
-    if len(item) != 1:
-        raise InputError(where.file, key, "{label: {variable: value, ...}} (one label per entry)", got=item)
-    (label, design), = item.items()
-    if not isinstance(label, str) or label in taken or not isinstance(design, Mapping):
-        raise InputError(where.file, key, "a new label with a mapping {variable: value}", got=label)
-    for name, value in design.items():
-        if name not in where.variables or isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise InputError(where.file, f"{key}.{label}.{name}",
-                             f"a design variable ({', '.join(where.variables)}) with a number", got=name)
-    return label, {n: float(v) for n, v in design.items()}
-
-
-def _int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
-
-
-def _names(raw: Any, key: str, where: OptionContext, allowed: Mapping[str, Any]) -> tuple[str, ...]:
-    value = [raw] if isinstance(raw, str) else raw
-    if not isinstance(value, list) or not value or not all(isinstance(v, str) for v in value):
-        raise InputError(where.file, f"{where.key}.{key}", "a list of names", got=raw)
-    for v in value:
-        if v not in allowed:
-            raise InputError(where.file, f"{where.key}.{key}", f"one of {', '.join(allowed)}", got=v)
-    return tuple(value)
-
-
-def parse_uncertainty_options(raw: Mapping[str, Any], where: OptionContext) -> UncertaintyOptions:
-    f, k = where.file, where.key
-    for key in raw:
-        if key not in _KEYS:
-            raise InputError(f, f"{k}.{key}", f"one of the uncertainty options {', '.join(_KEYS)}", got=key)
-    candidates = {"baseline": None, **{n: kind for n, kind in where.earlier_steps.items()
-                                       if kind in _DESIGN_KINDS}}
-    given = raw.get("designs", list(candidates))
-    literal: dict[str, dict] = {}
-    if isinstance(given, list):
-        for item in given:
-            if isinstance(item, Mapping):
-                label, design = _literal(item, where, set(candidates) | set(literal))
-                literal[label] = design
-        given = [label for item in given for label in (item if isinstance(item, Mapping) else [item])]
-    designs = _names(given, "designs", where, {**candidates, **literal})
-    reference = raw.get("reference", "baseline")
-    if reference not in designs:
-        raise InputError(f, f"{k}.reference", f"one of the designs ({', '.join(designs)})", got=reference)
-    samples, seed = raw.get("samples", 20), raw.get("seed", 1)
-    if not _int(samples) or not 2 <= samples <= MAX_SAMPLES:
-        raise InputError(f, f"{k}.samples", f"an integer in [2, {MAX_SAMPLES}] (Latin-hypercube rows)",
-                         got=samples)
-    if not _int(seed) or seed < 0:
-        raise InputError(f, f"{k}.seed", "a non-negative integer", got=seed)
-    outputs = _names(raw["outputs"], "outputs", where, where.outputs) if "outputs" in raw else ()
-    pct = raw.get("percentiles", [5, 95])
-    if (not isinstance(pct, list) or len(pct) != 2 or not all(isinstance(p, (int, float)) for p in pct)
-            or not 0 <= pct[0] < pct[1] <= 100):
-        raise InputError(f, f"{k}.percentiles", "two increasing percentiles in [0, 100]", got=pct)
-    return UncertaintyOptions(designs, reference, int(samples), int(seed), outputs,
-                              (float(pct[0]), float(pct[1])), literal)
+from workflows.sensitivity.uncertainty_options import UncertaintyOptions
+from workflows.steps.base import Step, StepContext
 
 
 def chosen_designs(ctx: StepContext, names: tuple[str, ...], key: str,
@@ -136,14 +57,11 @@ class UncertaintyStep(Step):
     version = "1"
     #: the earlier steps whose designs are simulated (``baseline`` and given designs are not steps)
     upstream = ("designs",)
+    options_model = UncertaintyOptions
 
     def upstream_steps(self) -> tuple[str, ...]:
         o: UncertaintyOptions = self.options
         return tuple(n for n in o.designs if n != "baseline" and n not in o.literal)
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> UncertaintyOptions:
-        return parse_uncertainty_options(raw, where)
 
     def run(self, ctx: StepContext) -> dict[str, Any]:
         o: UncertaintyOptions = self.options

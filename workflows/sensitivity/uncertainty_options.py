@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Annotated, Any
+from typing import Annotated, Any, ClassVar
 
 from pydantic import Field, ValidationInfo, WithJsonSchema, model_validator
 from pydantic.json_schema import SkipJsonSchema
@@ -29,6 +29,9 @@ class UncertaintyOptions(StepOptions):
     ``seed``, ``outputs`` (default: the study's), ``percentiles`` of the reported intervals.
     ``literal``: the given designs by label (from ``designs``, not an option of its own)."""
 
+    #: the keys a study file may give (``literal`` is filled from ``designs``)
+    ALLOWED: ClassVar[str] = "designs, reference, samples, seed, outputs, percentiles"
+
     designs: Annotated[tuple[Text, ...], Field(min_length=1), WithJsonSchema(_DESIGNS_SCHEMA)]
     reference: Text = "baseline"
     samples: integer(2, MAX_SAMPLES, description="an integer in [2, 10000] (Latin-hypercube rows)") = 20
@@ -52,6 +55,9 @@ class UncertaintyOptions(StepOptions):
         given = raw.get("designs", candidates)
         if isinstance(given, str):
             given = [given]
+        percentiles = raw.get("percentiles")
+        if isinstance(percentiles, list | tuple) and len(percentiles) != 2:
+            raise input_error("percentiles", "two increasing percentiles in [0, 100]", percentiles)
         if isinstance(raw.get("outputs"), str):
             raw["outputs"] = [raw["outputs"]]
         if not isinstance(given, list):

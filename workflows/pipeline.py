@@ -312,7 +312,7 @@ def with_samples(study: Study, samples: int | None) -> Study:
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
         raise InputError(None, "--samples", "a positive integer", got=samples)
     pipeline = tuple(
-        dataclasses.replace(spec, options=dataclasses.replace(spec.options, samples=samples))
+        dataclasses.replace(spec, options=spec.options.model_copy(update={"samples": samples}))
         if spec.kind == "doe"
         else spec
         for spec in study.pipeline

@@ -9,22 +9,12 @@ import pytest
 import yaml
 
 from simulators.errors import InputError
+from tests.study_texts import branin_study_text, two_objective_study
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
-STUDY = """\
-name: zdt-report
-description: ZDT1 (Zitzler, Deb & Thiele 2000) on three variables through the whole pipeline
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study('zdt-report', """\
   - {name: doe, step: doe, samples: 30, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2, refine: {budget: 4}}
@@ -33,7 +23,7 @@ pipeline:
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.5}
   - {name: report, step: report, contour: {output: f2, x: x1, y: x2, resolution: 30}}
-"""
+""", description='ZDT1 (Zitzler, Deb & Thiele 2000) on three variables through the whole pipeline')
 
 
 @pytest.fixture(scope="module")
@@ -136,18 +126,10 @@ def test_bad_step_options_name_their_key(tmp_path, options, key):
     assert error.value.key == key
 
 
-BRANIN = """\
-name: branin-failing
-adapter: {name: analytic, config: {problem: branin_partial}}
-variables:
-  x1: {bounds: [-5, 10], baseline: 0}
-  x2: {bounds: [0, 15], baseline: 5}
-outputs:
-  f: {sense: minimise}
-pipeline:
+BRANIN = branin_study_text('branin-failing', """\
   - {name: doe, step: doe, samples: 24, seed: 3}
   - {name: report, step: report, formats: [html, csv]}
-"""
+""", problem='branin_partial')
 
 
 def test_failed_points_of_a_real_campaign_are_listed_with_their_errors(tmp_path):

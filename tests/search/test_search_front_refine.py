@@ -14,28 +14,19 @@ import numpy as np
 import pytest
 
 from simulators.analytic import AnalyticAdapter
+from tests.study_texts import two_objective_study
 from workflows.campaign import Campaign
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
-STUDY = """\
-name: bisphere-refine
-adapter: {name: analytic, config: {problem: bisphere, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study('bisphere-refine', """\
   - {name: doe, step: doe, samples: 12, seed: 3}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 9, verify: 3, restarts: 0REFINE}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.5}
-"""
+""", problem='bisphere')
 
 OPTS = RunOptions(jobs=1, quiet=True, progress=False)
 

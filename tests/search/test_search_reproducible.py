@@ -9,20 +9,11 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.study_texts import two_objective_study
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
-STUDY = """\
-name: zdt-reproducible
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study('zdt-reproducible', """\
   - {name: doe, step: doe, samples: 24, seed: 5}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2, restarts: 1, refine: {budget: 4}}
@@ -30,7 +21,7 @@ pipeline:
      refine: {budget: 7, per_round: all}}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.4}
-"""
+""")
 
 
 def figures(summary) -> np.ndarray:

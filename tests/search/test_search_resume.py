@@ -12,21 +12,12 @@ import pytest
 
 from simulators.analytic import AnalyticAdapter
 from simulators.errors import InputError
+from tests.study_texts import two_objective_study
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
-POLICE_LIKE = """\
-name: police-like
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+POLICE_LIKE = two_objective_study('police-like', """\
   - {name: doe, step: doe, samples: 30, seed: 5}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {f2: kpls}, kriging_loo_points: 5}
   - {name: f1_opt, step: optimise, surrogate: rsm, objective: f1, restarts: 0, refine: {budget: 4}}
@@ -34,7 +25,7 @@ pipeline:
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 7, verify: 3, restarts: 0}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.5}
-"""
+""")
 
 OPTS = RunOptions(jobs=1, quiet=True, progress=False)
 

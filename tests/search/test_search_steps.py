@@ -14,21 +14,12 @@ import numpy as np
 import pytest
 from scipy.stats import pearsonr
 
+from tests.study_texts import branin_study_text, two_objective_study
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
-ZDT = """\
-name: zdt-e2e
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+ZDT = two_objective_study('zdt-e2e', """\
   - {name: doe, step: doe, samples: 40, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {f2: kriging}, kriging_loo_points: 10}
   - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2}
@@ -36,7 +27,7 @@ pipeline:
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 9, verify: 3}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.5}
-"""
+""")
 
 
 def write(tmp_path, text, name="study.yaml"):
@@ -170,19 +161,11 @@ def test_select_without_pareto_model_is_exit_2(zdt_run, tmp_path, capsys):
     assert "no Pareto model yet" in capsys.readouterr().err
 
 
-BRANIN = """\
-name: branin-opt
-adapter: {name: analytic, config: {problem: branin}}
-variables:
-  x1: {bounds: [-5, 10], baseline: 0}
-  x2: {bounds: [0, 15], baseline: 5}
-outputs:
-  f: {sense: minimise}
-pipeline:
+BRANIN = branin_study_text('branin-opt', """\
   - {name: doe, step: doe, samples: 30, seed: 4}
   - {name: rsm, step: surrogate, data: doe}
   - {name: opt, step: optimise, surrogate: rsm, objective: f, refine: {max_error_pct: 0.5, budget: 25}}
-"""
+""")
 
 
 def test_refinement_reaches_rsm_error_threshold(tmp_path):

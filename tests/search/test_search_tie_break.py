@@ -10,25 +10,16 @@ import textwrap
 
 import pytest
 
+from tests.study_texts import two_objective_study
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
-STUDY = """\
-name: zdt-tie-break
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study('zdt-tie-break', """\
   - {name: doe, step: doe, samples: 30, seed: 4}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: f1_opt, step: optimise, surrogate: rsm, objective: f1OPTIONS}
-"""
+""")
 
 OPTS = RunOptions(jobs=1, quiet=True, progress=False)
 

@@ -13,6 +13,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.study_texts import two_objective_study
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.front_screen import screen_front
@@ -20,23 +21,13 @@ from workflows.search.indicators import front_indicators, gd, hypervolume, igd
 from workflows.search.selection_guard import guard_selection
 from workflows.study import load_study
 
-STUDY = """\
-name: zdt-trust
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study('zdt-trust', """\
   - {name: doe, step: doe, samples: 30, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 9, verify: 9FRONT}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.5}
-"""
+""")
 
 
 def test_hypervolume_gd_igd_of_a_known_front():

@@ -19,28 +19,19 @@ import numpy as np
 import pytest
 
 from surrogates.codec import CodecError, decode, encode
+from tests.study_texts import two_objective_study
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.steps.artifacts import canonical_json, inputs_key, read_artifact
 from workflows.study import load_study
 
-STUDY = """\
-name: crafted
-adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study('crafted', """\
   - {name: doe, step: doe, samples: 24, seed: 4}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {f2: kpls}, kriging_loo_points: 3}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 6, verify: 0, restarts: 0,
      anchors_from_optima: false}
   - {name: front_model, step: pareto_model, pareto: front}
-"""
+""")
 OPTS = RunOptions(jobs=1, quiet=True, progress=False)
 
 

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from tests.study_texts import branin_study_text
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.steps.doe import lhs_unit_plan
 from workflows.study import load_study
@@ -136,18 +137,8 @@ def test_run_until_a_step_then_the_rest(write_study, tmp_path, capsys):
     simulating the DOE again; an unknown step is exit 2 naming --until."""
     from workflows.cli import main
 
-    text = """\
-    name: until
-    adapter: {name: analytic, config: {problem: branin}}
-    variables:
-      x1: {bounds: [-5, 10], baseline: 0}
-      x2: {bounds: [0, 15], baseline: 5}
-    outputs:
-      f: {sense: minimise}
-    pipeline:
-      - {name: doe, step: doe, samples: 20, seed: 3}
-      - {name: rsm, step: surrogate, data: doe}
-    """
+    text = branin_study_text("until", "  - {name: doe, step: doe, samples: 20, seed: 3}\n"
+                                      "  - {name: rsm, step: surrogate, data: doe}\n")
     path = write_study(text)
     results = tmp_path / "r"
     assert main(["run", str(path), "--results", str(results), "--until", "doe", "--no-progress"]) == 0

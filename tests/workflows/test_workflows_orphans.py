@@ -11,7 +11,6 @@ from __future__ import annotations
 import os
 import random
 import signal
-import sqlite3
 import subprocess
 import sys
 import time
@@ -20,6 +19,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.workflows.orphan_processes import finished_rows, live_processes, orphan_study
 from workflows.campaign import Campaign
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
@@ -27,78 +27,17 @@ from workflows.study import load_study
 ROOT = Path(__file__).resolve().parents[2]
 TAG = "ROTORSTUDY_ORPHAN_TEST"
 
-MODEL = """
-import time
-
-def evaluate(inputs):
-    time.sleep(0.1 + 0.2 * inputs["b"])
-    return {"f": inputs["a"] + inputs["b"]}
-"""
-
-PROGRAM = """\
-import json, sys, time
-inputs = json.load(open(sys.argv[1]))
-a, b = inputs["a"], inputs["b"]
-time.sleep(60 if a < 0.08 else 0.1 + 0.2 * b)     # a few hang far past timeout_s
-json.dump({"f": a + b}, open(sys.argv[2], "w"))
-"""
 
 
 def _study(folder: Path, adapter: str) -> Path:
-    if adapter == "python":
-        (folder / "orphan_model.py").write_text(MODEL)
-        config = '{function: "orphan_model:evaluate", inputs: [a, b], outputs: [f]}'
-    else:
-        (folder / "orphan_prog.py").write_text(PROGRAM)
-        config = (
-            f'{{command: ["{sys.executable}", orphan_prog.py, "{{inputs}}", "{{outputs}}"], '
-            "inputs: [a, b], outputs: [f], timeout_s: 2, keep_workdir: never}"
-        )
-    path = folder / f"{adapter}.yaml"
-    path.write_text(
-        f"name: orphans-{adapter}\nadapter: {{name: {adapter}, config: {config}}}\n"
-        "variables:\n  a: {bounds: [0, 1]}\n  b: {bounds: [0, 1]}\n"
-        "pipeline:\n  - {name: doe, step: doe, samples: 40, seed: 8}\n"
-    )
-    return path
+    return orphan_study(folder, adapter, prefix="orphan", hangs="a < 0.08", sleep="b", timeout_s=2,
+                        samples=40)    # a few programs hang far past timeout_s
 
 
-def _tagged(tag: str) -> list[int]:
-    """Live processes (not zombies) whose environment holds ``TAG=tag``."""
+def _tagged(tag: str) -> dict[int, str]:
+    """Live processes whose environment holds ``TAG=tag``: pid -> command line."""
     needle = f"{TAG}={tag}".encode()
-    found = []
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit() or int(entry.name) == os.getpid():
-            continue
-        try:
-            if needle in (entry / "environ").read_bytes().split(b"\0"):
-                state = (entry / "stat").read_text().rpartition(")")[2].split()[0]
-                if state != "Z":
-                    found.append(int(entry.name))
-        except OSError:
-            continue
-    return found
-
-
-def _cmdline(pid: int) -> str:
-    try:
-        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()[:200]
-    except OSError:
-        return "(gone)"
-
-
-def _finished(db: Path) -> dict[str, int]:
-    """key -> attempts of the finished rows of a store (read while the study writes it)."""
-    if not db.is_file():
-        return {}
-    with sqlite3.connect(db, timeout=30) as con:
-        try:
-            rows = con.execute(
-                "SELECT key, attempts FROM evaluations WHERE status IN ('ok', 'infeasible', 'failed')"
-            ).fetchall()
-        except sqlite3.OperationalError:  # the schema is not written yet
-            return {}
-    return dict(rows)
+    return live_processes(lambda environ, _cmdline: needle in environ)
 
 
 @pytest.mark.slow
@@ -123,7 +62,7 @@ def test_kill_9_of_a_running_study_leaves_nothing_behind(tmp_path):
         while len(_tagged(tag)) < 2 and time.monotonic() - started < 90:
             time.sleep(0.05)
         time.sleep(rng.uniform(0.0, 2.0))
-        before = _finished(results / "campaign.sqlite")
+        before = finished_rows(results)
         alive_at_kill += len(_tagged(tag)) - 1
         if trial % 4 < 2:
             os.killpg(process.pid, signal.SIGKILL)  # the whole process group
@@ -133,9 +72,9 @@ def test_kill_9_of_a_running_study_leaves_nothing_behind(tmp_path):
         deadline = time.monotonic() + 5.0
         while _tagged(tag) and time.monotonic() < deadline:
             time.sleep(0.1)
-        left = {pid: _cmdline(pid) for pid in _tagged(tag)}
+        left = _tagged(tag)
         assert left == {}, f"trial {trial} ({adapter}): processes of the study alive 5 s later"
-        after = _finished(results / "campaign.sqlite")
+        after = finished_rows(results)
         assert before.keys() <= after.keys(), f"trial {trial}: finished evaluations lost"
         assert all(after[k] == 1 for k in after), f"trial {trial}: an evaluation was run twice"
     assert alive_at_kill >= 20  # workers and programs were running when the study was killed

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.workflows.orphan_processes import finished_rows, live_processes, orphan_study
 from workflows.campaign import Campaign
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
@@ -38,69 +39,11 @@ if __name__ == "__main__":
         while True:
             time.sleep(1)
 """
-MODEL = """
-import time
-
-def evaluate(inputs):
-    time.sleep(0.1 + 0.2 * inputs["b"])
-    return {"f": inputs["a"] + inputs["b"]}
-"""
-PROGRAM = """\
-import json, sys, time
-inputs = json.load(open(sys.argv[1]))
-a, b = inputs["a"], inputs["b"]
-time.sleep(60 if b < 0.3 else 0.1 + 0.2 * a)     # a third hang far past timeout_s
-json.dump({"f": a + b}, open(sys.argv[2], "w"))
-"""
 
 
 def _study(folder: Path, adapter: str) -> Path:
-    if adapter == "python":
-        (folder / "dask_orphan_model.py").write_text(MODEL)
-        config = '{function: "dask_orphan_model:evaluate", inputs: [a, b], outputs: [f]}'
-    else:
-        (folder / "dask_orphan_prog.py").write_text(PROGRAM)
-        config = (f'{{command: ["{sys.executable}", dask_orphan_prog.py, "{{inputs}}", "{{outputs}}"], '
-                  "inputs: [a, b], outputs: [f], timeout_s: 1, keep_workdir: never}")
-    path = folder / f"{adapter}.yaml"
-    path.write_text(
-        f"name: dask-orphans-{adapter}\nadapter: {{name: {adapter}, config: {config}}}\n"
-        "variables:\n  a: {bounds: [0, 1]}\n  b: {bounds: [0, 1]}\n"
-        "pipeline:\n  - {name: doe, step: doe, samples: 30, seed: 8}\n"
-    )
-    return path
-
-
-def _live(match) -> dict[int, str]:
-    """Live processes (not zombies) whose (environment, command line) satisfy ``match``."""
-    found = {}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit() or int(entry.name) == os.getpid():
-            continue
-        try:
-            environ = (entry / "environ").read_bytes().split(b"\0")
-            cmdline = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-            state = (entry / "stat").read_text().rpartition(")")[2].split()[0]
-        except OSError:
-            continue
-        if state != "Z" and match(environ, cmdline):
-            found[int(entry.name)] = cmdline[:200]
-    return found
-
-
-def _finished(results: Path) -> dict[str, int]:
-    import sqlite3
-
-    db = results / "campaign.sqlite"
-    if not db.is_file():
-        return {}
-    with sqlite3.connect(db, timeout=30) as con:
-        try:
-            rows = con.execute("SELECT key, attempts FROM evaluations "
-                               "WHERE status IN ('ok', 'infeasible', 'failed')").fetchall()
-        except sqlite3.OperationalError:
-            return {}
-    return dict(rows)
+    return orphan_study(folder, adapter, prefix="dask_orphan", hangs="b < 0.3", sleep="a", timeout_s=1,
+                        samples=30)    # a third of the programs hang far past timeout_s
 
 
 @pytest.fixture(scope="module")
@@ -139,24 +82,26 @@ def test_kill_9_of_a_study_on_a_dask_cluster_leaves_nothing_behind(tmp_path, clu
                                    stderr=subprocess.DEVNULL, start_new_session=True)
         started = time.monotonic()  # wait until the study evaluates (its programs run, for command)
         while time.monotonic() - started < 90:
-            if adapter == "command" and any("dask_orphan_prog.py" in c for c in _live(of_study).values()):
+            programs = live_processes(of_study).values()
+            if adapter == "command" and any("dask_orphan_prog.py" in c for c in programs):
                 break
-            if adapter == "python" and _finished(results):
+            if adapter == "python" and finished_rows(results):
                 break
             time.sleep(0.05)
         time.sleep(rng.uniform(0.0, 0.5) if adapter == "command" else rng.uniform(0.0, 2.0))
-        before = _finished(results)
-        programs_at_kill += sum("dask_orphan_prog.py" in c for c in _live(of_study).values())
+        before = finished_rows(results)
+        programs_at_kill += sum("dask_orphan_prog.py" in c for c in live_processes(of_study).values())
         if trial % 4 < 2:
             os.killpg(process.pid, signal.SIGKILL)  # the whole process group
         else:
             os.kill(process.pid, signal.SIGKILL)  # the study alone
         process.wait()
         deadline = time.monotonic() + 5.0
-        while _live(of_study) and time.monotonic() < deadline:
+        while live_processes(of_study) and time.monotonic() < deadline:
             time.sleep(0.1)
-        assert _live(of_study) == {}, f"trial {trial} ({adapter}): processes of the study alive 5 s later"
-        after = _finished(results)
+        left = live_processes(of_study)
+        assert left == {}, f"trial {trial} ({adapter}): processes of the study alive 5 s later"
+        after = finished_rows(results)
         assert before.keys() <= after.keys(), f"trial {trial}: finished evaluations lost"
         assert all(n == 1 for n in after.values()), f"trial {trial}: an evaluation was run twice"
     assert programs_at_kill >= 2  # programs of the study were running on the cluster when it was killed

@@ -6,20 +6,13 @@ from __future__ import annotations
 import json
 import textwrap
 
+from tests.study_texts import branin_study_text
 from workflows.cli import main
 
-STUDY = """\
-name: status-steps
-adapter: {name: analytic, config: {problem: branin}}
-variables:
-  x1: {bounds: [-5, 10], baseline: 0}
-  x2: {bounds: [0, 15], baseline: 5}
-outputs:
-  f: {sense: minimise}
-pipeline:
+STUDY = branin_study_text('status-steps', """\
   - {name: doe, step: doe, samples: 12, seed: 3}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
-"""
+""")
 
 
 def test_status_reports_steps_without_simulations(tmp_path, capsys):

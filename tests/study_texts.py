@@ -1,0 +1,47 @@
+"""Study files shared by the workflow, search and report tests: the analytic problems of
+:mod:`simulators.analytic` with the pipeline each test needs.
+
+- :func:`two_objective_study`: ZDT1 (Zitzler, Deb & Thiele 2000) or the bi-sphere on three variables in
+  [0, 1] with the baseline at 0.5, both objectives minimised;
+- :func:`branin_study_text`: the Branin function (or its partially failing variant) on its usual box
+  x1 in [-5, 10], x2 in [0, 15], minimised."""
+
+from __future__ import annotations
+
+HEADER = """\
+name: {name}
+{description}adapter: {{name: analytic, config: {{problem: {problem}, dimension: 3}}}}
+variables:
+  x1: {{bounds: [0, 1], baseline: 0.5}}
+  x2: {{bounds: [0, 1], baseline: 0.5}}
+  x3: {{bounds: [0, 1], baseline: 0.5}}
+outputs:
+  f1: {{sense: minimise}}
+  f2: {{sense: minimise}}
+pipeline:
+"""
+
+
+def two_objective_study(name: str, pipeline: str, *, problem: str = "zdt1", description: str = "") -> str:
+    """The text of a study ``name`` on ``problem`` whose ``pipeline:`` entries are ``pipeline`` (YAML
+    lines, indented by two spaces)."""
+    described = f"description: {description}\n" if description else ""
+    return HEADER.format(name=name, description=described, problem=problem) + pipeline
+
+
+BRANIN = """\
+name: {name}
+adapter: {{name: analytic, config: {{problem: {problem}}}}}
+variables:
+  x1: {{bounds: [-5, 10], baseline: 0}}
+  x2: {{bounds: [0, 15], baseline: 5}}
+outputs:
+  f: {{sense: minimise}}
+pipeline:
+"""
+
+
+def branin_study_text(name: str, pipeline: str, *, problem: str = "branin") -> str:
+    """The text of a study ``name`` minimising ``problem`` (``branin`` or ``branin_partial``) whose
+    ``pipeline:`` entries are ``pipeline``."""
+    return BRANIN.format(name=name, problem=problem) + pipeline

@@ -1,0 +1,79 @@
+"""What the kill -9 tests (``test_workflows_orphans.py``, ``test_workflows_orphans_dask.py``) share: the
+small study they kill (a python model or an external program), the live processes read from /proc and
+the finished rows read from the store while the study writes it."""
+
+from __future__ import annotations
+
+import os
+import sqlite3
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+MODEL = """
+import time
+
+def evaluate(inputs):
+    time.sleep(0.1 + 0.2 * inputs["b"])
+    return {"f": inputs["a"] + inputs["b"]}
+"""
+#: the program sleeps 60 s (far past its ``timeout_s``) where ``HANGS`` (a Python condition on a, b) holds
+PROGRAM = """\
+import json, sys, time
+inputs = json.load(open(sys.argv[1]))
+a, b = inputs["a"], inputs["b"]
+time.sleep(60 if HANGS else 0.1 + 0.2 * SLEEP)
+json.dump({"f": a + b}, open(sys.argv[2], "w"))
+"""
+
+
+def orphan_study(folder: Path, adapter: str, *, prefix: str, hangs: str, sleep: str, timeout_s: float,
+                 samples: int) -> Path:
+    """``folder/<adapter>.yaml``: a study of f = a + b over a, b in [0, 1] through the ``python`` adapter
+    (``<prefix>_model.py``) or the ``command`` adapter (``<prefix>_prog.py``), one DOE of ``samples``."""
+    if adapter == "python":
+        (folder / f"{prefix}_model.py").write_text(MODEL)
+        config = f'{{function: "{prefix}_model:evaluate", inputs: [a, b], outputs: [f]}}'
+    else:
+        (folder / f"{prefix}_prog.py").write_text(PROGRAM.replace("HANGS", hangs).replace("SLEEP", sleep))
+        config = (f'{{command: ["{sys.executable}", {prefix}_prog.py, "{{inputs}}", "{{outputs}}"], '
+                  f"inputs: [a, b], outputs: [f], timeout_s: {timeout_s:g}, keep_workdir: never}}")
+    path = folder / f"{adapter}.yaml"
+    path.write_text(
+        f"name: {prefix.replace('_', '-')}s-{adapter}\nadapter: {{name: {adapter}, config: {config}}}\n"
+        "variables:\n  a: {bounds: [0, 1]}\n  b: {bounds: [0, 1]}\n"
+        f"pipeline:\n  - {{name: doe, step: doe, samples: {samples}, seed: 8}}\n"
+    )
+    return path
+
+
+def live_processes(match: Callable[[list[bytes], str], bool]) -> dict[int, str]:
+    """pid -> command line of the live processes (not zombies, not this one) whose (environment entries,
+    command line) satisfy ``match``."""
+    found = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit() or int(entry.name) == os.getpid():
+            continue
+        try:
+            environ = (entry / "environ").read_bytes().split(b"\0")
+            cmdline = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            state = (entry / "stat").read_text().rpartition(")")[2].split()[0]
+        except OSError:
+            continue
+        if state != "Z" and match(environ, cmdline):
+            found[int(entry.name)] = cmdline[:200]
+    return found
+
+
+def finished_rows(results: Path) -> dict[str, int]:
+    """key -> attempts of the finished rows of the store in ``results`` (empty before it is written)."""
+    db = results / "campaign.sqlite"
+    if not db.is_file():
+        return {}
+    with sqlite3.connect(db, timeout=30) as con:
+        try:
+            rows = con.execute("SELECT key, attempts FROM evaluations "
+                               "WHERE status IN ('ok', 'infeasible', 'failed')").fetchall()
+        except sqlite3.OperationalError:  # the schema is not written yet
+            return {}
+    return dict(rows)

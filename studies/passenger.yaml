@@ -1,18 +1,5 @@
-# Passenger-transport (air taxi) mission of the reference thesis, chapter 7 (Goulos 2012, sections
-# 7.4-7.5): Bo105-like aircraft, baseline mission of Table 7.4 (studies/missions/passenger.yaml:
-# geography reconstructed and documented there), and the 14 design variables of Table 7.7
-# (3 cruise airspeeds, 3 climb/cruise altitudes, 8 waypoint longitudes).
-#
-# Ties ("[-]" in Table 7.7): each climb altitude drives its cruise's altitude. Fixed (italic): take-offs
-# 65 kt / 1000 ft, climbs 80 kt, descents 100 kt / 1000 ft, landings 35 kt, rates 1000 / 750 ft/min.
-#
-# Waypoint corridors: the 4 intermediate waypoints of cruise 1 (airport -> pick-up) and of cruise 2
-# (pick-up -> drop-off), the two north-south legs, lie on the baseline's straight lines; their
-# longitudes may move +-0.05 deg (+-3.4 km) east or west (Fig. 7.3 b; which cruises carry the 8 waypoints
-# is not stated in the thesis, cruise 3 is the short westward leg home).
-#
-# Populated area (for the noise model, when configured): Hannover city centre, circle of 2.5 km radius
-# centred on 52.3745 N, 9.7386 E (under the baseline cruise 1).
+# Passenger (air-taxi) mission of the thesis, chapter 7 (Tables 7.4, 7.7): Bo105-like, 14 design variables.
+# Design space (ties, corridors, populated area) and pipeline choices: docs/studies.md.
 name: passenger
 description: >
   Bo105-like air-taxi mission (thesis chapter 7, Tables 7.4, 7.7): Hannover airport -> Messe (3
@@ -48,19 +35,7 @@ outputs:
   range_km: {units: km}
   max_power_kW: {units: kW}
 pipeline:
-  # Section 7.5: a 600-sample Latin hypercube (the Quick start may use --samples for a short run), response
-  # surfaces per output (the thesis' cubic RBF, full Kriging for EPNL; on this DOE KPLS degenerated for
-  # fuel, CO2 and NOx: its COBYLA search ended at correlation parameters of ~0, a near-constant
-  # correlation that no longer interpolates, leave-one-out fuel 1.03 % against 0.74 % for the RBF, and
-  # the refinement could not converge on it, docs/search.md), the hybrid SAE + SQP search for each
-  # objective, refined by simulation in a trust region around the best simulated design until the RSM
-  # error at the optimum is <= 0.5 % for every output (docs/search.md), surfaces refitted on the DOE plus
-  # those refinement simulations (full Kriging for EPNL, keeping the hyper-parameters of `rsm`; cubic RBF
-  # for the others: with KPLS fuel NBI's SLSQP stalls on the rough mean, and front simulations held out
-  # were predicted better by RBF than by KPLS, docs/search.md), an NBI Pareto front fuel / EPNL on them,
-  # refined: every front point simulated per round (verify: 21) and the surfaces refitted until
-  # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
-  # picked at the accepted fuel increase, then the report.
+  # section 7.5; cubic RBF (KPLS degenerated on this DOE: correlation ~0, docs/studies.md)
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {epnl_db: kriging}}
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, tie_break: [epnl_db], refine: true}

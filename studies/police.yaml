@@ -1,21 +1,5 @@
-# Police (law-enforcement) mission of the reference thesis, chapter 7 (Goulos 2012, sections 7.4-7.5):
-# Bo105-like aircraft (Table 7.1) with two Allison 250-C20B (Table 7.2), baseline mission of Table 7.3
-# (studies/missions/police.yaml: geography reconstructed and documented there), and the 14 design
-# variables of Table 7.6 (3 airspeeds, 3 altitudes, 8 waypoint latitudes).
-#
-# Ties ("[-]" in Table 7.6: the value is the same variable as the row above):
-#   climb 1 altitude -> cruise 1 altitude; descent 1 airspeed -> loiter 1, cruise 2, loiter 2 airspeeds;
-#   descent 1 altitude -> loiter 1, cruise 2, loiter 2 altitudes; climb 2 altitude -> cruise 3 altitude.
-# Fixed (italic in Table 7.6): take-off 65 kt / 1000 ft, climb airspeeds 80 kt, descent 2 100 kt / 1000 ft,
-# landing 35 kt, climb and descent rates 1000 / 750 ft/min (section 7.2.1); they are in the mission file.
-#
-# Waypoint corridors: the 4 intermediate waypoints of cruises 1 and 3 lie on the straight lines of the
-# baseline (roughly east-west legs between Myttinge and the city); their latitudes may move +-0.04 deg
-# (+-4.4 km) north or south: a lateral corridor wide enough to route around the populated area below
-# (the thesis does not give its bounds, Fig. 7.3 a shows corridors of this kind).
-#
-# Populated area (for the noise model, when configured): Saltsjo-Boo / Orminge in Nacka, a suburb under
-# the baseline cruise legs, circle of 2 km radius centred on 59.3130 N, 18.2700 E.
+# Police mission of the thesis, chapter 7 (Tables 7.3, 7.6): Bo105-like, 14 design variables.
+# Design space (ties, corridors, populated area) and pipeline choices: docs/studies.md.
 name: police
 description: >
   Bo105-like police mission (thesis chapter 7, Tables 7.3, 7.6): Myttinge -> two orbits over central
@@ -82,17 +66,7 @@ outputs:
   max_power_kW: {units: kW}
   fuel_iterations: {units: "-"}
 pipeline:
-  # Section 7.5: a 600-sample Latin hypercube (the Quick start may use --samples for a short run), response
-  # surfaces per output (KPLS for fuel, CO2 and NOx, full Kriging for EPNL: the cubic RBF of the thesis
-  # missed the police optima by 4 % (fuel) and 10 % (EPNL)), the hybrid SAE + SQP search for each
-  # objective, refined by simulation in a trust region around the best simulated design until the RSM
-  # error at the optimum is <= 0.5 % for every output (docs/search.md), surfaces refitted on the DOE plus
-  # those refinement simulations (full Kriging for EPNL, keeping the hyper-parameters of `rsm`; cubic RBF
-  # for the others: with KPLS fuel NBI's SLSQP stalls on the rough mean, and front simulations held out
-  # were predicted better by RBF than by KPLS, docs/search.md), an NBI Pareto front fuel / EPNL on them,
-  # refined: every front point simulated per round (verify: 21) and the surfaces refitted until
-  # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
-  # picked at the accepted fuel increase, then the report.
+  # section 7.5; KPLS for fuel/CO2/NOx: the thesis' cubic RBF missed the optima by 4-10 % (docs/studies.md)
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, tie_break: [epnl_db], refine: true}

@@ -1,8 +1,5 @@
-# Chapter-6 mission of the reference thesis (Goulos 2012, section 6.3.5, Table 6.3), SA 330-like
-# aircraft (Table 6.1) with two Turmo IVC (Table 6.2). Geography reconstructed in studies/missions/sar.yaml.
-# Table 6.5's totals are withheld on purpose: the mission is modelled, not matched.
-# Design variables (for exploration; the thesis optimises nothing here): cruise altitude and airspeed of
-# the first cruise (the climb to it is tied).
+# Search-and-rescue mission of the thesis, chapter 6 (Table 6.3): SA 330-like; modelled, not matched
+# to Table 6.5 (docs/studies.md); the design variables are for exploration.
 name: sar
 description: SA 330-like search and rescue mission of thesis chapter 6
 adapter:

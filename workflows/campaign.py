@@ -31,47 +31,12 @@ from typing import Any
 import numpy as np
 
 from simulators.errors import InputError
-from workflows.steps.base import Record
+from workflows.campaign_file import DB_NAME, QUICK_CHECK_MAX_BYTES, SCHEMA, SERIES_DIR, sqlite_header_problem
+from workflows.campaign_reads import FINISHED, CampaignReads, chunks
 
-DB_NAME = "campaign.sqlite"
-SERIES_DIR = "series"
-FINISHED = ("ok", "infeasible", "failed")
 ROUND_DIGITS = 12  # significant digits of the inputs in the cache key
-QUICK_CHECK_MAX_BYTES = 512 * 2**20  # stores up to this size are checked page by page when opened
 OTHER_HOST_LEASE_S = 24 * 3600.0  # a claim this old is taken over (other hosts: the only test)
 
-_SCHEMA = """
-CREATE TABLE IF NOT EXISTS evaluations (
-    key TEXT PRIMARY KEY,
-    status TEXT NOT NULL,
-    design TEXT NOT NULL,
-    inputs TEXT NOT NULL,
-    outputs TEXT,
-    error TEXT,
-    reason TEXT,
-    step TEXT,
-    adapter TEXT,
-    adapter_version TEXT,
-    identity TEXT,
-    wall_time_s REAL,
-    host TEXT,
-    owner TEXT,
-    requested_at REAL,
-    claimed_at REAL,
-    started_at REAL,
-    finished_at REAL,
-    series_path TEXT,
-    attempts INTEGER NOT NULL DEFAULT 0
-);
-CREATE INDEX IF NOT EXISTS evaluations_status ON evaluations(status);
-CREATE TABLE IF NOT EXISTS requests (
-    step TEXT NOT NULL,
-    key TEXT NOT NULL,
-    seq INTEGER NOT NULL,
-    PRIMARY KEY (step, key)
-);
-CREATE TABLE IF NOT EXISTS meta (name TEXT PRIMARY KEY, value TEXT);
-"""
 
 
 def _is_real(value: Any) -> bool:
@@ -148,31 +113,7 @@ def _jsonable(value: Any) -> Any:
     return str(value)
 
 
-def sqlite_header_problem(path: Path) -> str | None:
-    """What is wrong with ``path`` as an SQLite database, read from its 100-byte header in O(1)
-    (https://sqlite.org/fileformat.html, section 1.3): not the magic string "SQLite format 3", or a
-    file shorter than the page count times the page size the header states (a truncated copy).
-    ``None`` for a sound header, an empty file or no file (SQLite makes a new database there)."""
-    try:
-        size = path.stat().st_size
-        with open(path, "rb") as handle:
-            header = handle.read(100)
-    except FileNotFoundError:
-        return None
-    if size == 0:
-        return None
-    if len(header) < 100 or not header.startswith(b"SQLite format 3\x00"):
-        return "not an SQLite database (its first bytes are not the SQLite header)"
-    page_size = int.from_bytes(header[16:18], "big")
-    page_size = 65536 if page_size == 1 else page_size
-    pages = int.from_bytes(header[28:32], "big")
-    valid = header[24:28] == header[92:96]  # the in-header page count is valid (format section 1.3.7)
-    if valid and pages and size < pages * page_size:
-        return f"truncated: {size} bytes where the header states {pages} pages of {page_size} bytes"
-    return None
-
-
-class Campaign:
+class Campaign(CampaignReads):
     """One campaign store (``<directory>/campaign.sqlite`` plus ``series/``)."""
 
     def __init__(self, directory: str | Path) -> None:
@@ -205,7 +146,7 @@ class Campaign:
         self._db.execute("PRAGMA synchronous=NORMAL")
         self._db.execute("PRAGMA busy_timeout=60000")
         with self._transaction():
-            for statement in _SCHEMA.strip().split(";"):
+            for statement in SCHEMA.strip().split(";"):
                 if statement.strip():
                     self._db.execute(statement)
             columns = {row[1] for row in self._db.execute("PRAGMA table_info(evaluations)")}
@@ -291,7 +232,7 @@ class Campaign:
             row = db.execute("SELECT COALESCE(MAX(seq), -1) FROM requests WHERE step = ?", (step,)).fetchone()
             seq = int(row[0]) + 1
             stored: set[str] = set()
-            for chunk in _chunks([key for key, _, _ in items]):
+            for chunk in chunks([key for key, _, _ in items]):
                 marks = ",".join("?" * len(chunk))
                 stored.update(
                     k for (k,) in db.execute(f"SELECT key FROM evaluations WHERE key IN ({marks})", chunk)
@@ -336,7 +277,7 @@ class Campaign:
         claimed: list[str] = []
         now = time.time()
         with self._transaction() as db:
-            for chunk in _chunks(keys):
+            for chunk in chunks(keys):
                 marks = ",".join("?" * len(chunk))
                 rows = db.execute(
                     f"SELECT key, status, owner, claimed_at FROM evaluations WHERE key IN ({marks})", chunk
@@ -413,133 +354,10 @@ class Campaign:
         """key -> (status, owner) for the stored keys among ``keys``."""
         keys = list(dict.fromkeys(keys))
         found: dict[str, tuple[str, str | None]] = {}
-        for chunk in _chunks(keys):
+        for chunk in chunks(keys):
             marks = ",".join("?" * len(chunk))
             for k, s, o in self._query(
                 f"SELECT key, status, owner FROM evaluations WHERE key IN ({marks})", chunk
             ):
                 found[k] = (s, o)
         return found
-
-    _FIELDS = (
-        "key", "status", "design", "inputs", "outputs", "error", "reason", "step", "wall_time_s",
-        "series_path", "host", "started_at", "finished_at", "attempts", "adapter", "adapter_version",
-    )  # fmt: skip
-    _COLUMNS = ", ".join(_FIELDS)
-
-    def _record(self, row: Sequence[Any], fields: Sequence[str] = _FIELDS, **given: Any) -> Record:
-        """A Record from a row of ``fields``; ``given`` overrides (design, inputs) or adds to ``extra``."""
-        v = dict(zip(fields, row, strict=True))
-        extra = {
-            name: v[name]
-            for name in ("host", "started_at", "finished_at", "attempts", "adapter", "adapter_version")
-        }
-        if "cached" in given:
-            extra["cached"] = given["cached"]
-        return Record(
-            key=v["key"],
-            design=dict(given["design"]) if "design" in given else json.loads(v["design"]),
-            inputs=dict(given["inputs"]) if "inputs" in given else json.loads(v["inputs"]),
-            outputs=json.loads(v["outputs"]) if v["outputs"] else {},
-            status=v["status"],
-            error=v["error"],
-            reason=v["reason"],
-            step=v["step"],
-            wall_time_s=float(v["wall_time_s"] or 0.0),
-            series_path=v["series_path"],
-            extra=extra,
-        )
-
-    def get(self, keys: Iterable[str]) -> dict[str, Record]:
-        """Stored records by key (keys not in the store are absent)."""
-        keys = list(dict.fromkeys(keys))
-        found: dict[str, Record] = {}
-        for chunk in _chunks(keys):
-            marks = ",".join("?" * len(chunk))
-            for row in self._query(f"SELECT {self._COLUMNS} FROM evaluations WHERE key IN ({marks})", chunk):
-                found[row[0]] = self._record(row)
-        return found
-
-    def results(
-        self,
-        items: Sequence[tuple[str, Mapping[str, float], Mapping[str, Any]]],
-        cached: set[str] | frozenset = frozenset(),
-    ) -> list[Record]:
-        """Records of (key, design, inputs) in that order, with the caller's design and inputs (so a
-        design tied to the same inputs as an earlier one keeps its own values) and ``extra["cached"]``
-        True for the keys in ``cached``. Keys must be stored."""
-        fields = tuple(f for f in self._FIELDS if f not in ("design", "inputs"))
-        rows: dict[str, tuple[Any, ...]] = {}
-        unique = list(dict.fromkeys(key for key, _, _ in items))
-        for chunk in _chunks(unique):
-            marks = ",".join("?" * len(chunk))
-            sql = f"SELECT {', '.join(fields)} FROM evaluations WHERE key IN ({marks})"
-            for row in self._query(sql, chunk):
-                rows[row[0]] = row
-        return [
-            self._record(rows[key], fields, design=design, inputs=inputs, cached=key in cached)
-            for key, design, inputs in items
-        ]
-
-    def records(
-        self, *, status: str | None = None, step: str | None = None, identity: str | None = None
-    ) -> list[Record]:
-        """Stored evaluations, optionally only those of one status, requested by one step (in the
-        order that step asked for them; otherwise in the order first requested) and / or of one adapter
-        ``identity`` (the current model: rows of an earlier configuration or data are left out)."""
-        columns = ", ".join(f"e.{c}" for c in self._FIELDS)
-        where, args = self._filters(status=status, step=step, identity=identity)
-        if step is None:
-            sql = f"SELECT {columns} FROM evaluations e{where} ORDER BY e.rowid"
-        else:
-            sql = (
-                f"SELECT {columns} FROM requests r JOIN evaluations e ON e.key = r.key{where} ORDER BY r.seq"
-            )
-        return [self._record(row) for row in self._query(sql, args)]
-
-    @staticmethod
-    def _filters(**values: str | None) -> tuple[str, list[Any]]:
-        column = {"status": "e.status", "step": "r.step", "identity": "e.identity"}
-        terms = [(column[name], value) for name, value in values.items() if value is not None]
-        if not terms:
-            return "", []
-        return " WHERE " + " AND ".join(f"{c} = ?" for c, _ in terms), [v for _, v in terms]
-
-    def counts(self, *, identity: str | None = None) -> dict[str, Any]:
-        """Counts per status in total and per requesting step: ``{"total": {...}, "steps": {...}}`` with
-        ``requested``, ``ok``, ``infeasible``, ``failed``, ``pending`` (requested, not finished: includes
-        running); with ``identity``, of the current model's rows only."""
-
-        def empty() -> dict[str, int]:
-            return {"requested": 0, "ok": 0, "infeasible": 0, "failed": 0, "pending": 0}
-
-        def add(into: dict[str, int], status: str, n: int) -> None:
-            into["requested"] += n
-            into[status if status in FINISHED else "pending"] += n
-
-        where, args = self._filters(identity=identity)
-        total = empty()
-        for status, n in self._query(
-            f"SELECT e.status, COUNT(*) FROM evaluations e{where} GROUP BY e.status", args
-        ):
-            add(total, status, n)
-        steps: dict[str, dict[str, int]] = {}
-        for step, status, n in self._query(
-            "SELECT r.step, e.status, COUNT(*) FROM requests r JOIN evaluations e ON e.key = r.key"
-            f"{where} GROUP BY r.step, e.status",
-            args,
-        ):
-            add(steps.setdefault(step, empty()), status, n)
-        return {"total": total, "steps": steps}
-
-    def load_series(self, record: Record) -> dict[str, np.ndarray]:
-        """The arrays stored with an evaluation ({} if none)."""
-        if not record.series_path:
-            return {}
-        with np.load(self.directory / record.series_path) as data:
-            return {name: data[name] for name in data.files}
-
-
-def _chunks(keys: Sequence[str], size: int = 500) -> Iterable[list[str]]:
-    for start in range(0, len(keys), size):
-        yield list(keys[start : start + size])

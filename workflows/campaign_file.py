@@ -1,0 +1,68 @@
+"""The campaign's database file: its SQLite schema (one ``evaluations`` row per evaluation, the
+``requests`` of each step in order, ``meta``) and the O(1) check of a file's SQLite header that tells a
+damaged or foreign file from a store before SQLite reads it (:class:`workflows.campaign.Campaign`
+opens the file with both)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+DB_NAME = "campaign.sqlite"
+SERIES_DIR = "series"
+QUICK_CHECK_MAX_BYTES = 512 * 2**20  # stores up to this size are checked page by page when opened
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS evaluations (
+    key TEXT PRIMARY KEY,
+    status TEXT NOT NULL,
+    design TEXT NOT NULL,
+    inputs TEXT NOT NULL,
+    outputs TEXT,
+    error TEXT,
+    reason TEXT,
+    step TEXT,
+    adapter TEXT,
+    adapter_version TEXT,
+    identity TEXT,
+    wall_time_s REAL,
+    host TEXT,
+    owner TEXT,
+    requested_at REAL,
+    claimed_at REAL,
+    started_at REAL,
+    finished_at REAL,
+    series_path TEXT,
+    attempts INTEGER NOT NULL DEFAULT 0
+);
+CREATE INDEX IF NOT EXISTS evaluations_status ON evaluations(status);
+CREATE TABLE IF NOT EXISTS requests (
+    step TEXT NOT NULL,
+    key TEXT NOT NULL,
+    seq INTEGER NOT NULL,
+    PRIMARY KEY (step, key)
+);
+CREATE TABLE IF NOT EXISTS meta (name TEXT PRIMARY KEY, value TEXT);
+"""
+
+def sqlite_header_problem(path: Path) -> str | None:
+    """What is wrong with ``path`` as an SQLite database, read from its 100-byte header in O(1)
+    (https://sqlite.org/fileformat.html, section 1.3): not the magic string "SQLite format 3", or a
+    file shorter than the page count times the page size the header states (a truncated copy).
+    ``None`` for a sound header, an empty file or no file (SQLite makes a new database there)."""
+    try:
+        size = path.stat().st_size
+        with open(path, "rb") as handle:
+            header = handle.read(100)
+    except FileNotFoundError:
+        return None
+    if size == 0:
+        return None
+    if len(header) < 100 or not header.startswith(b"SQLite format 3\x00"):
+        return "not an SQLite database (its first bytes are not the SQLite header)"
+    page_size = int.from_bytes(header[16:18], "big")
+    page_size = 65536 if page_size == 1 else page_size
+    pages = int.from_bytes(header[28:32], "big")
+    valid = header[24:28] == header[92:96]  # the in-header page count is valid (format section 1.3.7)
+    if valid and pages and size < pages * page_size:
+        return f"truncated: {size} bytes where the header states {pages} pages of {page_size} bytes"
+    return None

@@ -4,23 +4,12 @@ one of them recomputes that step and the steps downstream of it, and nothing els
 
 from __future__ import annotations
 
-import textwrap
-
+from tests.study_texts import two_objective_study
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.steps.optimise import OptimiseStep
 from workflows.study import load_study
 
-STUDY = """\
-name: keys
-adapter: {{name: analytic, config: {{problem: zdt1, dimension: 3}}}}
-variables:
-  x1: {{bounds: [0, 1], baseline: 0.5}}
-  x2: {{bounds: [0, 1], baseline: 0.5}}
-  x3: {{bounds: [0, 1], baseline: 0.5}}
-outputs:
-  f1: {{sense: minimise}}
-  f2: {{sense: minimise}}
-pipeline:
+PIPELINE = """\
   - {{name: doe, step: doe, samples: 20, seed: 3}}
   - {{name: rsm, step: surrogate, data: doe, method: rbf, rbf: {{kernel: {kernel}}}}}
   - {{name: other, step: surrogate, data: doe, method: rbf}}
@@ -31,7 +20,7 @@ pipeline:
 
 def _run(tmp_path, capsys, **values):
     path = tmp_path / "study.yaml"
-    path.write_text(textwrap.dedent(STUDY.format(**values)), encoding="utf-8")
+    path.write_text(two_objective_study("keys", PIPELINE.format(**values)), encoding="utf-8")
     capsys.readouterr()
     summary = run_pipeline(load_study(path), tmp_path / "r", RunOptions(jobs=1, progress=False))
     err = capsys.readouterr().err

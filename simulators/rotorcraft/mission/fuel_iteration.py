@@ -151,6 +151,143 @@ def _idle_power_W(path: FlightPath, powerplant, altitude_m, isa_dev_K) -> np.nda
     return out
 
 
+def _trim_and_engine_at(chain: MassInterpolatedChain, mass_air_kg: np.ndarray) -> tuple[dict, dict, bool]:
+    """Trim and engine point of the air steps at their final masses: interpolated in mass, evaluated
+    directly where a node is infeasible or straddles the idle floor (a kink in fuel flow: no
+    interpolation across it); the last item says whether any step was evaluated directly."""
+    pr = chain.trim(mass_air_kg)
+    op_air = chain.engine(mass_air_kg)
+    ok = np.asarray(pr["feasible"], dtype=bool) & np.asarray(op_air["feasible"], dtype=bool)
+    if "at_idle" in chain.node_engine:
+        at_idle = np.asarray(chain.node_engine["at_idle"], dtype=bool)
+        ok &= (np.all(at_idle, axis=0) | ~np.any(at_idle, axis=0))[chain.inverse]
+    doubtful = np.flatnonzero(~ok)
+    if doubtful.size:
+        tr, en = chain.direct(doubtful, mass_air_kg[doubtful])
+        for target, exact in ((pr, tr), (op_air, en)):
+            for key in target:
+                if key in exact:
+                    target[key] = np.array(target[key], dtype=object if key == "reason" else None)
+                    target[key][doubtful] = exact[key]
+    return pr, op_air, bool(doubtful.size)
+
+
+def _whole_mission_operating_point(n: int, air: np.ndarray, idle: np.ndarray, op_air: dict,
+                                   op_idle: dict) -> dict:
+    """The engine operating point of every step: the air steps' and the idle steps' merged (feasible
+    where neither says otherwise, the reason of each step's own model)."""
+    op: dict = {}
+    for key in set(op_air) | set(op_idle):
+        if key in ("reason",):
+            continue
+        vals = np.zeros(n, dtype=bool if key in ("feasible", "at_idle") else float)
+        if key in op_air:
+            vals[air] = np.asarray(op_air[key]).astype(vals.dtype)
+        if key in op_idle:
+            vals[idle] = np.asarray(op_idle[key]).astype(vals.dtype)
+        op[key] = vals
+    op["feasible"] = np.ones(n, dtype=bool)
+    if "feasible" in op_air:
+        op["feasible"][air] = np.asarray(op_air["feasible"], dtype=bool)
+    if "feasible" in op_idle:
+        op["feasible"][idle] = np.asarray(op_idle["feasible"], dtype=bool)
+    op["reason"] = np.full(n, "", dtype=object)
+    if "reason" in op_air:
+        op["reason"][air] = np.asarray(op_air["reason"], dtype=object)
+    if "reason" in op_idle:
+        op["reason"][idle] = np.asarray(op_idle["reason"], dtype=object)
+    return op
+
+
+def _infeasibility(path: FlightPath, mission: Mission, aircraft, powerplant, *, converged: bool,
+                   pr: dict, op: dict, power: np.ndarray, altitude: np.ndarray, mach: np.ndarray,
+                   isa_dev: float, operational: np.ndarray, fuel: float, ff: np.ndarray,
+                   dt: np.ndarray) -> tuple[list[str], np.ndarray]:
+    """Why the flown mission is infeasible (empty: it is feasible) and the power available per step: no
+    fuel convergence, a failed trim, an engine point outside its model, power required above the
+    step's rating, fuel above the tanks, all-up mass above the maximum take-off mass."""
+    n = path.n_steps
+    air = ~path.idle
+    reasons = []
+    ids = path.element_ids
+
+    def where(k):
+        return f"element {ids[path.element_index[k]]} at t = {path.time_s[k]:.0f} s"
+
+    if not converged:
+        reasons.append(f"fuel iteration did not converge in {mission.max_fuel_iterations} passes")
+    pr_feasible = np.ones(n, dtype=bool)
+    pr_reason = np.full(n, "", dtype=object)
+    if np.any(air):
+        n_air = int(air.sum())
+        pr_feasible[air] = np.asarray(pr.get("feasible", True), dtype=bool) * np.ones(n_air, dtype=bool)
+        if "reason" in pr:
+            pr_reason[air] = np.asarray(pr["reason"], dtype=object) * np.ones(int(air.sum()), dtype=object)
+    bad = ~pr_feasible | ~np.isfinite(power)
+    if np.any(bad):
+        k = int(np.argmax(bad))
+        reasons.append(f"{where(k)}: trim failed ({pr_reason[k] or 'no trim solution'})")
+    op_ok = np.asarray(op.get("feasible", True), dtype=bool) * np.ones(n, dtype=bool)
+    if np.any(~op_ok & ~bad):
+        k = int(np.argmax(~op_ok & ~bad))
+        why = np.asarray(op.get("reason", ""), dtype=object) * np.ones(n, dtype=object)
+        reasons.append(f"{where(k)}: engine operating point ({why[k] or 'outside the engine model'})")
+    avail = np.empty(n)
+    for code, rating in _RATING_NAMES.items():
+        sel = path.rating == code
+        if np.any(sel):
+            rows, inv = np.unique(np.round(np.column_stack([altitude[sel], mach[sel]]), 9), axis=0,
+                                  return_inverse=True)
+            avail[sel] = np.asarray(powerplant.power_available_W(rating, rows[:, 0], rows[:, 1], isa_dev),
+                                    dtype=float)[inv.ravel()]
+    short = air & (power > avail * (1.0 + 1e-9))
+    if np.any(short):
+        k = int(np.argmax(short))
+        rating = _RATING_NAMES[int(path.rating[k])].replace("_", "-")
+        reasons.append(f"{where(k)}: needs {power[k] / 1e3:.0f} kW, {avail[k] / 1e3:.0f} kW available "
+                       f"({rating} rating, all engines)")
+    capacity = getattr(aircraft, "fuel_capacity_kg", None)
+    if capacity is not None and fuel > capacity * (1.0 + 1e-9):
+        reasons.append(f"needs {fuel:.1f} kg of fuel, the tanks hold {capacity:.1f} kg")
+    mtow = getattr(aircraft, "mtow_kg", None)
+    over = operational + fuel - (np.cumsum(ff * dt) - ff * dt)
+    if mtow is not None and np.max(over) > mtow * (1.0 + 1e-9):
+        k = int(np.argmax(over))
+        reasons.append(f"{where(k)}: all-up mass {over[k]:.0f} kg above the maximum take-off mass "
+                       f"{mtow:.0f} kg")
+    return reasons, avail
+
+
+def _mission_series(path: FlightPath, pr: dict, op: dict, *, altitude: np.ndarray, mass: np.ndarray,
+                    fuel: float, burnt_mid: np.ndarray, power: np.ndarray, avail: np.ndarray,
+                    ff: np.ndarray, mach: np.ndarray) -> dict[str, np.ndarray]:
+    """The per-step series of the flown mission (path, masses, powers, fuel flow, rotor and engine
+    quantities)."""
+    n = path.n_steps
+    dt = path.dt_s
+    air = ~path.idle
+    series: dict[str, np.ndarray] = {
+        "time_s": path.time_s, "dt_s": dt, "lat_deg": path.lat_deg, "lon_deg": path.lon_deg,
+        "height_m": path.height_m, "altitude_m": altitude, "airspeed_m_s": path.airspeed_m_s,
+        "climb_rate_m_s": path.climb_rate_m_s, "heading_rad": path.heading_rad, "track_rad": path.track_rad,
+        "bank_rad": path.bank_rad, "flight_path_angle_rad": path.flight_path_angle_rad,
+        "ground_distance_m": path.ground_distance_m,
+        "horizontal_airspeed_m_s": np.sqrt(np.maximum(path.airspeed_m_s**2 - path.climb_rate_m_s**2, 0.0)),
+        "element_index": path.element_index.astype(float),
+        "payload_kg": path.payload_kg, "mass_kg": mass, "fuel_on_board_kg": fuel - burnt_mid,
+        "power_required_W": power, "power_available_W": avail, "fuel_flow_kg_s": ff, "mach": mach,
+    }
+    for key in _ROTOR_KEYS:
+        values = np.zeros(n)
+        if key in pr and np.any(air):
+            values[air] = np.asarray(pr[key], dtype=float) * np.ones(int(air.sum()))
+        series[key] = values
+    for key in _ENGINE_KEYS:
+        if key in op:
+            series[key] = np.asarray(op[key], dtype=float) * np.ones(n)
+    return series
+
+
 def fly_mission(path: FlightPath, mission: Mission, aircraft, power_model, powerplant) -> MissionPerformance:
     """Iterate the mission fuel (Eq. 6.3) and return the converged performance with per-step series.
 
@@ -207,20 +344,8 @@ def fly_mission(path: FlightPath, mission: Mission, aircraft, power_model, power
     # final state consistent with the converged fuel
     burnt_mid = np.cumsum(ff * dt) - 0.5 * ff * dt
     mass = operational + fuel - burnt_mid
-    pr = chain.trim(mass[air])
-    op_air = chain.engine(mass[air])
-    ok = np.asarray(pr["feasible"], dtype=bool) & np.asarray(op_air["feasible"], dtype=bool)
-    if "at_idle" in chain.node_engine:   # the idle floor is a kink in fuel flow: no interpolation across it
-        at_idle = np.asarray(chain.node_engine["at_idle"], dtype=bool)
-        ok &= (np.all(at_idle, axis=0) | ~np.any(at_idle, axis=0))[chain.inverse]
-    doubtful = np.flatnonzero(~ok)
-    if doubtful.size:   # a node is infeasible or straddles the idle floor: evaluate these steps directly
-        tr, en = chain.direct(doubtful, mass[air][doubtful])
-        for target, exact in ((pr, tr), (op_air, en)):
-            for key in target:
-                if key in exact:
-                    target[key] = np.array(target[key], dtype=object if key == "reason" else None)
-                    target[key][doubtful] = exact[key]
+    pr, op_air, direct = _trim_and_engine_at(chain, mass[air])
+    if direct:
         ff[np.flatnonzero(air)] = np.where(np.isfinite(op_air["fuel_flow_kg_s"].astype(float)),
                                            op_air["fuel_flow_kg_s"].astype(float), 0.0)
         fuel = float(np.sum(ff * dt)) + reserve_of(ff)
@@ -229,97 +354,15 @@ def fly_mission(path: FlightPath, mission: Mission, aircraft, power_model, power
     burnt = float(np.sum(ff * dt))
     power = p_idle.copy()
     power[air] = np.asarray(pr["power_required_W"], dtype=float)
-    op: dict = {}
-    for key in set(op_air) | set(op_idle):
-        if key in ("reason",):
-            continue
-        vals = np.zeros(n, dtype=bool if key in ("feasible", "at_idle") else float)
-        if key in op_air:
-            vals[air] = np.asarray(op_air[key]).astype(vals.dtype)
-        if key in op_idle:
-            vals[idle] = np.asarray(op_idle[key]).astype(vals.dtype)
-        op[key] = vals
-    op["feasible"] = np.ones(n, dtype=bool)
-    if "feasible" in op_air:
-        op["feasible"][air] = np.asarray(op_air["feasible"], dtype=bool)
-    if "feasible" in op_idle:
-        op["feasible"][idle] = np.asarray(op_idle["feasible"], dtype=bool)
-    op["reason"] = np.full(n, "", dtype=object)
-    if "reason" in op_air:
-        op["reason"][air] = np.asarray(op_air["reason"], dtype=object)
-    if "reason" in op_idle:
-        op["reason"][idle] = np.asarray(op_idle["reason"], dtype=object)
-
-    reasons = []
-    ids = path.element_ids
-
-    def where(k):
-        return f"element {ids[path.element_index[k]]} at t = {path.time_s[k]:.0f} s"
-
-    if not converged:
-        reasons.append(f"fuel iteration did not converge in {mission.max_fuel_iterations} passes")
-    pr_feasible = np.ones(n, dtype=bool)
-    pr_reason = np.full(n, "", dtype=object)
-    if np.any(air):
-        n_air = int(air.sum())
-        pr_feasible[air] = np.asarray(pr.get("feasible", True), dtype=bool) * np.ones(n_air, dtype=bool)
-        if "reason" in pr:
-            pr_reason[air] = np.asarray(pr["reason"], dtype=object) * np.ones(int(air.sum()), dtype=object)
-    bad = ~pr_feasible | ~np.isfinite(power)
-    if np.any(bad):
-        k = int(np.argmax(bad))
-        reasons.append(f"{where(k)}: trim failed ({pr_reason[k] or 'no trim solution'})")
-    op_ok = np.asarray(op.get("feasible", True), dtype=bool) * np.ones(n, dtype=bool)
-    if np.any(~op_ok & ~bad):
-        k = int(np.argmax(~op_ok & ~bad))
-        why = np.asarray(op.get("reason", ""), dtype=object) * np.ones(n, dtype=object)
-        reasons.append(f"{where(k)}: engine operating point ({why[k] or 'outside the engine model'})")
-    avail = np.empty(n)
-    for code, rating in _RATING_NAMES.items():
-        sel = path.rating == code
-        if np.any(sel):
-            rows, inv = np.unique(np.round(np.column_stack([altitude[sel], mach[sel]]), 9), axis=0,
-                                  return_inverse=True)
-            avail[sel] = np.asarray(powerplant.power_available_W(rating, rows[:, 0], rows[:, 1], isa_dev),
-                                    dtype=float)[inv.ravel()]
-    short = air & (power > avail * (1.0 + 1e-9))
-    if np.any(short):
-        k = int(np.argmax(short))
-        rating = _RATING_NAMES[int(path.rating[k])].replace("_", "-")
-        reasons.append(f"{where(k)}: needs {power[k] / 1e3:.0f} kW, {avail[k] / 1e3:.0f} kW available "
-                       f"({rating} rating, all engines)")
-    capacity = getattr(aircraft, "fuel_capacity_kg", None)
-    if capacity is not None and fuel > capacity * (1.0 + 1e-9):
-        reasons.append(f"needs {fuel:.1f} kg of fuel, the tanks hold {capacity:.1f} kg")
-    mtow = getattr(aircraft, "mtow_kg", None)
+    op = _whole_mission_operating_point(n, air, idle, op_air, op_idle)
+    reasons, avail = _infeasibility(path, mission, aircraft, powerplant, converged=converged, pr=pr, op=op,
+                                    power=power, altitude=altitude, mach=mach, isa_dev=isa_dev,
+                                    operational=operational, fuel=fuel, ff=ff, dt=dt)
     initial_mass = float(operational[0] + fuel)
-    over = operational + fuel - (np.cumsum(ff * dt) - ff * dt)
-    if mtow is not None and np.max(over) > mtow * (1.0 + 1e-9):
-        k = int(np.argmax(over))
-        reasons.append(f"{where(k)}: all-up mass {over[k]:.0f} kg above the maximum take-off mass "
-                       f"{mtow:.0f} kg")
-
     ei_co2 = np.asarray(op["ei_co2_g_per_kg"], dtype=float) * np.ones(n)
     ei_nox = np.asarray(op["ei_nox_g_per_kg"], dtype=float) * np.ones(n)
-    series: dict[str, np.ndarray] = {
-        "time_s": path.time_s, "dt_s": dt, "lat_deg": path.lat_deg, "lon_deg": path.lon_deg,
-        "height_m": path.height_m, "altitude_m": altitude, "airspeed_m_s": path.airspeed_m_s,
-        "climb_rate_m_s": path.climb_rate_m_s, "heading_rad": path.heading_rad, "track_rad": path.track_rad,
-        "bank_rad": path.bank_rad, "flight_path_angle_rad": path.flight_path_angle_rad,
-        "ground_distance_m": path.ground_distance_m,
-        "horizontal_airspeed_m_s": np.sqrt(np.maximum(path.airspeed_m_s**2 - path.climb_rate_m_s**2, 0.0)),
-        "element_index": path.element_index.astype(float),
-        "payload_kg": path.payload_kg, "mass_kg": mass, "fuel_on_board_kg": fuel - burnt_mid,
-        "power_required_W": power, "power_available_W": avail, "fuel_flow_kg_s": ff, "mach": mach,
-    }
-    for key in _ROTOR_KEYS:
-        values = np.zeros(n)
-        if key in pr and np.any(air):
-            values[air] = np.asarray(pr[key], dtype=float) * np.ones(int(air.sum()))
-        series[key] = values
-    for key in _ENGINE_KEYS:
-        if key in op:
-            series[key] = np.asarray(op[key], dtype=float) * np.ones(n)
+    series = _mission_series(path, pr, op, altitude=altitude, mass=mass, fuel=fuel, burnt_mid=burnt_mid,
+                             power=power, avail=avail, ff=ff, mach=mach)
     return MissionPerformance(
         fuel_burnt_kg=burnt, initial_fuel_kg=fuel, final_fuel_kg=fuel - burnt,
         co2_kg=float(np.sum(ff * dt * ei_co2)) / 1e3, nox_kg=float(np.sum(ff * dt * ei_nox)) / 1e3,

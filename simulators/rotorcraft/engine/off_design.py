@@ -80,21 +80,12 @@ class OffDesignModel:
         self._line = None
 
     # ----------------------------------------------------------------------------------------------
-    def cycle(self, inlet: InletState, x: np.ndarray, sot_K=None, power_W=None):
-        """Evaluate the cycle at unknowns ``x`` (n, k): [N, phi_1..phi_c, (tau_rel if power given)].
-
-        Returns (residuals (n, k), state dict)."""
+    def _compressors(self, N: np.ndarray, xc: np.ndarray, T2: np.ndarray, p2: np.ndarray, res: list,
+                     state: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The compressors in series at gas-generator speed ``N`` and map lines ``xc[:, 1:]``: their
+        mass flow (the first's; the flow-matching residuals of the others are appended to ``res``),
+        absorbed power and exit temperature / pressure; each one's map point goes into ``state``."""
         d, e = self.design, self.engine
-        x = np.asarray(x, dtype=float)
-        kinds = ["N"] + ["phi"] * self.n_comp + ([] if power_W is None else ["tau"])
-        lo = np.array([_LOWER[k] for k in kinds])
-        hi = np.array([_UPPER[k] for k in kinds])
-        xc = np.clip(x, lo, hi)
-        penalty = 10.0 * (x - xc)
-        N = xc[:, 0]
-        T2, p2, p_amb = inlet.T2_K, inlet.p2_Pa, inlet.p_amb_Pa
-        res = []
-        state: dict[str, np.ndarray] = {}
         T_in, p_in = T2, p2
         comp_power = np.zeros_like(T2)
         w = None
@@ -117,7 +108,24 @@ class OffDesignModel:
             state[f"{spec.name}_corrected_flow_kg_s"] = w * np.sqrt(T_in / T0_K) / (p_in / P0_PA)
             state[f"{spec.name}_efficiency"] = eta
             T_in, p_in = T_out, p_in * pr
-        t3, p3 = T_in, p_in
+        return w, comp_power, T_in, p_in
+
+    def cycle(self, inlet: InletState, x: np.ndarray, sot_K=None, power_W=None):
+        """Evaluate the cycle at unknowns ``x`` (n, k): [N, phi_1..phi_c, (tau_rel if power given)].
+
+        Returns (residuals (n, k), state dict)."""
+        d, e = self.design, self.engine
+        x = np.asarray(x, dtype=float)
+        kinds = ["N"] + ["phi"] * self.n_comp + ([] if power_W is None else ["tau"])
+        lo = np.array([_LOWER[k] for k in kinds])
+        hi = np.array([_UPPER[k] for k in kinds])
+        xc = np.clip(x, lo, hi)
+        penalty = 10.0 * (x - xc)
+        N = xc[:, 0]
+        T2, p2, p_amb = inlet.T2_K, inlet.p2_Pa, inlet.p_amb_Pa
+        res = []
+        state: dict[str, np.ndarray] = {}
+        w, comp_power, t3, p3 = self._compressors(N, xc, T2, p2, res, state)
         if power_W is None:
             sot = np.broadcast_to(np.asarray(sot_K, dtype=float), T2.shape)
         else:

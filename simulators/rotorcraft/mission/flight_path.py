@@ -349,9 +349,10 @@ def _anchor(els, j, mission):
     return None, None, None
 
 
-def _transit(b: _Builder, els, i, j, geo: Geodesy, mission: Mission) -> None:
-    group = list(range(i, j))
-    kind, anchor, orbit = _anchor(els, j, mission)
+def _transit_route(b: _Builder, els, group: list[int], geo: Geodesy, mission: Mission, kind, anchor,
+                   orbit) -> Route:
+    """The ground route of the elements ``group``: through their cruises' waypoints to the fixed point
+    after them (``anchor``, or onto the ``orbit``); with neither, on along the current heading."""
     vertices = []
     for k in group:
         if els[k].kind == "cruise":
@@ -362,11 +363,16 @@ def _transit(b: _Builder, els, i, j, geo: Geodesy, mission: Mission) -> None:
         vertices.append((anchor, first_speed if not vertices else vertices[-1][1], "__anchor__"))
     if not vertices and orbit is None:   # no fixed point: fly on along the current heading
         hdg = b.heading if b.heading is not None else 0.0
-        route = Route(geo, [Line(b.pos.lat_deg, b.pos.lon_deg, hdg, 1e6)])
-    else:
-        start_hdg = b.heading if b.v > 0.5 else None
-        route, _ = build_route(geo, b.pos, start_hdg, vertices, mission.turns, orbit)
-    # ground distance of the fixed-distance elements, walking the heights and speeds forward
+        return Route(geo, [Line(b.pos.lat_deg, b.pos.lon_deg, hdg, 1e6)])
+    start_hdg = b.heading if b.v > 0.5 else None
+    route, _ = build_route(geo, b.pos, start_hdg, vertices, mission.turns, orbit)
+    return route
+
+
+def _vertical_plans(b: _Builder, els, group: list[int]) -> dict:
+    """Element index -> its vertical profile phases (``None`` for a cruise), walking the heights and
+    speeds forward from the builder's current state: what gives the fixed-distance elements their
+    ground distance."""
     h, v = b.h, b.v
     plans = {}
     for k in group:
@@ -386,6 +392,14 @@ def _transit(b: _Builder, els, i, j, geo: Geodesy, mission: Mission) -> None:
             v = e.params["airspeed"]
         if e.kind == "landing":
             h, v = 0.0, 0.0
+    return plans
+
+
+def _transit(b: _Builder, els, i, j, geo: Geodesy, mission: Mission) -> None:
+    group = list(range(i, j))
+    kind, anchor, orbit = _anchor(els, j, mission)
+    route = _transit_route(b, els, group, geo, mission, kind, anchor, orbit)
+    plans = _vertical_plans(b, els, group)
     dist = {k: sum(_phase_distance(*ph) for ph in plans[k]) for k in group if plans[k] is not None}
     cruises = [k for k in group if els[k].kind == "cruise"]
     total = route.length_m

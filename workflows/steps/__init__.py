@@ -33,6 +33,7 @@ def step_class(kind: str) -> type[Step] | None:
 
 
 def options_models() -> dict[str, type | None]:
-    """Step kind -> the pydantic model of its options (``None``: the step parses its options itself),
+    """Step kind -> the pydantic model of its options (a step that validates with a model of its own and
+    then converts, e.g. ``surrogate``, names that model ``options_schema``; ``None``: none),
     the registry ``study schema`` exports (:mod:`workflows.schema_export`)."""
-    return {kind: cls.options_model for kind, cls in sorted(step_classes().items())}
+    return {kind: cls.options_schema or cls.options_model for kind, cls in sorted(step_classes().items())}

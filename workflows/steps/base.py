@@ -150,6 +150,9 @@ class Step(ABC):
     # the pydantic model of the step's options (a :class:`workflows.steps.step_options.StepOptions`):
     # the default :meth:`parse_options` validates with it, and ``study schema`` exports it
     options_model: ClassVar[type | None] = None
+    # the pydantic model ``study schema`` exports for a step that overrides ``parse_options`` (validates
+    # with that model, then converts); None: ``options_model``
+    options_schema: ClassVar[type | None] = None
 
     def __init__(self, name: str, options: Any) -> None:
         self.name = name

@@ -53,7 +53,7 @@ from workflows.steps.artifacts import earlier_artifact
 from workflows.steps.base import OptionContext, Step, StepContext
 from workflows.steps.results.codec import from_entry
 from workflows.steps.results.surrogate import Correlation, FitTimings, SurfaceOutput, SurrogateResult
-from workflows.steps.surrogate_options import SurrogateOptions, parse_surrogate_options
+from workflows.steps.surrogate_options import SurrogateOptions, SurrogateSchema, parse_surrogate_options
 
 __all__ = ["SurrogateOptions", "SurrogateStep", "parse_surrogate_options"]
 
@@ -140,6 +140,7 @@ class SurrogateStep(Step):
     upstream = ("hyperparameters_from",)
     artifact_shape = {"surfaces": SurfaceSet, "quality": dict, "correlation": dict,
                       "shared_hyperparameters": dict, "timings": dict}
+    options_schema = SurrogateSchema
 
     @classmethod
     def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> SurrogateOptions:

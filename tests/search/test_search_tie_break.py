@@ -44,13 +44,18 @@ def test_default_tie_break_gives_the_lexicographic_optimum(tmp_path):
     polish = entry["polish"]
     assert polish["tie_break"] == ["f2"]
     sim = entry["simulated"]
-    assert sim["f1"] <= polish["tolerance"] + 1e-9       # f1 within the tolerance of its minimum 0
+    before = polish["before"]["simulated"]
+    # f1 within the tolerance of the simulated optimum before the polish (its minimum is 0)
+    assert polish["objective_limit"] == pytest.approx(before["f1"] + polish["tolerance"], rel=1e-12)
+    assert sim["f1"] <= polish["objective_limit"] + 1e-9
     # on the front at the f1 the tolerance allowed (f2 = 1 - sqrt(f1): x2 = x3 = 0), not above it
     assert sim["f2"] == pytest.approx(1 - sim["f1"] ** 0.5, abs=0.01)
     assert entry["design"]["x2"] < 2e-3 and entry["design"]["x3"] < 2e-3
-    before = polish["before"]["simulated"]
     assert before["f2"] >= sim["f2"] - 1e-9               # the polish never makes the tie-break worse
-    # the tolerance: 0.1 % of f1's range over the training data (f1 = x1, a 30-point LHS in [0, 1])
+    # the default tolerance: f1's leave-one-out RMS error, at least 0.1 % of its training range; the
+    # cubic RBF with its linear tail reproduces f1 = x1 exactly, so the floor applies (a 30-point LHS
+    # in [0, 1]: a range just under 1)
+    assert polish["tolerance_source"] == "range" and polish["objective_loo_rms"] < 1e-6
     assert 0.9e-3 < polish["tolerance"] <= 1e-3
 
 
@@ -61,10 +66,12 @@ def test_without_tie_break_the_optimum_is_the_searchs(tmp_path):
 
 def test_absolute_tolerance(tmp_path):
     entry = run(tmp_path, ", tie_break: [f2], tie_tol: 0.05")
-    assert entry["polish"]["tolerance"] == 0.05
-    assert entry["simulated"]["f1"] <= 0.05 + 1e-9
-    # within f1 <= 0.05 the best f2 is on the front at f1 = 0.05: 1 - sqrt(0.05)
-    assert entry["simulated"]["f2"] == pytest.approx(1 - 0.05**0.5, abs=0.02)
+    polish = entry["polish"]
+    assert polish["tolerance"] == 0.05 and polish["tolerance_source"] == "tie_tol"
+    f1_opt = polish["before"]["simulated"]["f1"]
+    assert entry["simulated"]["f1"] <= f1_opt + 0.05 + 1e-9
+    # within f1 <= f1_opt + 0.05 the best f2 is on the front there: 1 - sqrt(f1_opt + 0.05)
+    assert entry["simulated"]["f2"] == pytest.approx(1 - (f1_opt + 0.05)**0.5, abs=0.02)
 
 
 @pytest.mark.parametrize("options, key", [

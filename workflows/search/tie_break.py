@@ -14,17 +14,48 @@ import numpy as np
 from workflows.search.lexicographic import lexicographic_polish
 from workflows.search.surface_problem import OutputConstraint, surface_problem
 
+#: percent of the objective's training range: the floor of the default tolerance (an objective whose
+#: surface reproduces its data exactly still needs a slack SLSQP can work with)
+SEARCH_POLISH_PCT = 0.1
+
 
 @dataclass(frozen=True)
 class TieBreak:
     """``outputs``/``senses``: the tie-break outputs; ``tol_pct``: the tolerance on the objective in
-    percent of its range over the training data; ``tol``: instead, in the objective's units."""
+    percent of its range over the training data; ``tol``: instead, in the objective's units; both
+    None: the default (:func:`tie_tolerance`)."""
 
     outputs: tuple[str, ...]
     senses: tuple[str, ...]
-    tol_pct: float = 0.1
+    tol_pct: float | None = None
     tol: float | None = None
     explicit: bool = True    # named in the study (else the default: the other objectives)
+
+
+@dataclass(frozen=True)
+class TieTolerance:
+    """The tolerance of the lexicographic optimum in the objective's units and where it comes from
+    (``tie_tol``, ``tie_tol_pct``, ``loo`` or ``range``); ``loo_rms``: the objective surface's
+    leave-one-out RMS error (None: not validated)."""
+
+    value: float
+    source: str
+    loo_rms: float | None
+
+
+def tie_tolerance(tie: TieBreak, objective_range: float, loo_rms: float | None) -> TieTolerance:
+    """How far above its minimum the objective may go in the lexicographic optimum. Explicit
+    ``tie_tol`` / ``tie_tol_pct`` win; the default is the objective surface's leave-one-out RMS error
+    (what the model that found the minimum can resolve: designs whose objectives differ by less are
+    equal as far as it can tell), at least ``SEARCH_POLISH_PCT`` percent of the training range."""
+    if tie.tol is not None:
+        return TieTolerance(float(tie.tol), "tie_tol", loo_rms)
+    if tie.tol_pct is not None:
+        return TieTolerance(tie.tol_pct / 100.0 * objective_range, "tie_tol_pct", loo_rms)
+    floor = SEARCH_POLISH_PCT / 100.0 * objective_range
+    if loo_rms is not None and np.isfinite(loo_rms) and loo_rms > floor:
+        return TieTolerance(float(loo_rms), "loo", loo_rms)
+    return TieTolerance(float(floor), "range", loo_rms)
 
 
 @dataclass(frozen=True)
@@ -45,12 +76,15 @@ def training_range(surfaces, name: str) -> float:
 
 
 def polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
-                       constraints: Sequence[OutputConstraint], x0: np.ndarray) -> PolishResult:
-    """The lexicographic polish of ``x0`` (the optimum of ``objective``) on ``surfaces``."""
+                       constraints: Sequence[OutputConstraint], x0: np.ndarray,
+                       tol: float | None = None) -> PolishResult:
+    """The lexicographic polish of ``x0`` (the optimum of ``objective``) on ``surfaces``: the tie-break
+    sum minimised with the objective within ``tol`` (objective units; default ``SEARCH_POLISH_PCT``
+    percent of its training range) of its value at ``x0``."""
     names = [objective, *tie.outputs]
     problem = surface_problem(surfaces, lower, upper, names, [sense, *tie.senses], constraints)
     scale = np.array([training_range(surfaces, n) for n in names])
-    tol = tie.tol if tie.tol is not None else tie.tol_pct / 100.0 * scale[0]
+    tol = SEARCH_POLISH_PCT / 100.0 * scale[0] if tol is None else float(tol)
     res = lexicographic_polish(problem, 0, x0, tol_abs=tol, scale=scale, back=False)
     return PolishResult(np.asarray(x0, float), res.x, float(tol),
                         None if res.tolerance is None else float(res.tolerance * scale[0]), res.stages)

@@ -6,6 +6,7 @@ Tables 7.12, 7.13)."""
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
@@ -37,3 +38,20 @@ def tradeoff_pct(
             e = float(relative_error_pct(np.array([optimum[name]]), np.array([baseline[name]]))[0])
             out[name] = e if np.isfinite(e) else None
     return out
+
+
+def refinement_error_pct(iteration: Mapping[str, Any], surfaces) -> float:
+    """The refinement criterion: the largest RSM error at a verified design over the outputs, Eq. 7.3
+    where it is defined, else (a simulated value of 0) the error in percent of the output's range over
+    the training data. Infinite when the design could not be simulated."""
+    sim = iteration.get("simulated")
+    if not sim:
+        return float("inf")
+    worst = 0.0
+    for name, pred in iteration["predicted"].items():
+        rel = (iteration["rsm_error_pct"] or {}).get(name)
+        if rel is None:
+            span = float(np.ptp(surfaces.surfaces_[name].y_)) or 1.0
+            rel = 100.0 * abs(pred - sim[name]) / span
+        worst = max(worst, abs(rel))
+    return worst

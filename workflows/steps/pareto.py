@@ -53,24 +53,22 @@ from workflows.search.indicators import front_indicators, hypervolume
 from workflows.search.nbi import NBI, spacing_cv
 from workflows.search.nsga2 import NSGA2Settings, nsga2_front
 from workflows.search.surface_problem import surface_problem
-from workflows.search.verification import rsm_errors_pct
+from workflows.search.verification import refinement_error_pct, rsm_errors_pct
 from workflows.steps.artifacts import earlier_artifact, require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.optimise import (
-    _SEARCH_KEYS,
+from workflows.steps.records import record_entry, simulated_outputs
+from workflows.steps.refit import krg_nuggets, refit_with_step
+from workflows.steps.search_options import (
+    SEARCH_KEYS,
     SearchSettings,
     check_objective,
     objective_sense,
     parse_search_settings,
-    record_entry,
-    refinement_error_pct,
-    simulated_outputs,
     unknown_keys,
 )
-from workflows.steps.refit import krg_nuggets, refit_with_step
 from workflows.steps.surrogate import load_surfaces
 
-_KEYS = (*_SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine", "method", "nsga2")
+_KEYS = (*SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine", "method", "nsga2")
 _NSGA2_KEYS = ("population", "generations", "seed")
 _REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget")
 
@@ -433,7 +431,7 @@ def better_than_optima(ctx: StepContext, o: ParetoOptions, points) -> list[dict[
 def front_errors(front, chosen, records, surfaces, outputs) -> tuple[float, float, str | None]:
     """The refinement criterion over the simulated front points: the largest RSM error over the points
     and ``outputs`` (all predicted outputs when None; Eq. 7.3, or percent of the training range where
-    a simulated value is 0: :func:`workflows.steps.optimise.refinement_error_pct`), the RMS of the
+    a simulated value is 0: :func:`workflows.search.verification.refinement_error_pct`), the RMS of the
     errors over points and outputs, and where the largest is ("point I OUTPUT"). Infinite when a
     point could not be simulated."""
     worst, where, errors = 0.0, None, []

@@ -31,8 +31,8 @@ from workflows.search.selection import SelectionError, select_accepted_increase,
 from workflows.search.selection_guard import guard_selection
 from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.optimise import baseline_outputs, record_entry, simulated_outputs
 from workflows.steps.pareto_model import load_pareto_model
+from workflows.steps.records import baseline_outputs, record_entry, simulated_outputs
 
 _VALUE = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(%|[A-Za-z_/]*)\s*$")
 _SHORTHAND = re.compile(r"^accept_(.+?)_increase(?:_([A-Za-z]+))?$")

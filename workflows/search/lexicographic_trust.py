@@ -1,0 +1,83 @@
+"""The lexicographic optimum verified by simulation: among the designs whose simulated objective is
+within a tolerance of the simulated optimum, the one with the least tie-break outputs (Miettinen,
+"Nonlinear Multiobjective Optimization", 1999, section 2.5: the lexicographic ordering), searched
+like the optimum itself in a trust region with simulations (:mod:`workflows.search.trust_region`).
+
+The merit of a simulated design is the sum of its tie-break outputs, each in its study sense and
+divided by its range over the training data; a design whose simulated objective is above the limit
+(the optimum's simulated objective plus the tolerance) or that violates a constraint in simulation
+has an infinite merit (it is refused). On the surfaces, the candidate is the lexicographic polish
+(:func:`workflows.search.tie_break.polish_on_surfaces`) from the centre with the objective allowed
+to rise by the centre's slack to the limit: the surfaces' objective is corrected by their error at
+the simulated centre (the zeroth-order consistency of Alexandrov et al. 1998), so that the limit the
+surfaces see is the simulated one."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from workflows.search.surface_problem import OutputConstraint
+from workflows.search.tie_break import PolishResult, TieBreak, polish_on_surfaces
+
+
+def violates(simulated: Mapping[str, float], constraints: Sequence[OutputConstraint]) -> bool:
+    """Whether simulated outputs break an output constraint (a missing or non-finite value does)."""
+    for c in constraints:
+        value = simulated.get(c.output, 1.0 if c.output == "feasible" else float("nan"))
+        if not np.isfinite(value) or (value > c.limit if c.op == "<=" else value < c.limit):
+            return True
+    return False
+
+
+@dataclass(frozen=True)
+class LexicographicGoal:
+    """``limit``: the highest simulated objective accepted (in the study's sense: the lowest when
+    maximised); ``scales``: the tie-break outputs' training ranges."""
+
+    objective: str
+    sense: str
+    tie: TieBreak
+    constraints: tuple[OutputConstraint, ...]
+    limit: float
+    scales: tuple[float, ...]
+
+    def _signed(self, value: float, sense: str) -> float:
+        return -value if sense == "maximise" else value
+
+    def slack(self, simulated: Mapping[str, float]) -> float:
+        """How far the simulated objective may still rise before the limit (>= 0 when within)."""
+        return self._signed(self.limit, self.sense) - self._signed(simulated[self.objective], self.sense)
+
+    def tie_sum(self, values: Mapping[str, float]) -> float:
+        return float(sum(self._signed(values[n], s) / sc
+                         for n, s, sc in zip(self.tie.outputs, self.tie.senses, self.scales, strict=True)))
+
+    def merit(self, iteration: Mapping) -> float:
+        """The simulated tie-break sum; inf when failed, above the limit or infeasible in simulation."""
+        sim = iteration.get("simulated")
+        if not sim or violates(sim, self.constraints) or self.slack(sim) < 0:
+            return float("inf")
+        return self.tie_sum(sim)
+
+    def agree_tol(self, iteration: Mapping, max_error_pct: float) -> float:
+        """The RSM threshold applied to the centre's tie-break outputs (each relative to its value)."""
+        sim = iteration["simulated"]
+        return max_error_pct / 100.0 * float(sum(abs(sim[n]) / sc for n, sc in zip(self.tie.outputs,
+                                                                                   self.scales, strict=True)))
+
+    def predicted_merit(self, surfaces, x: np.ndarray) -> float:
+        pred = {k: float(v[0]) for k, v in surfaces.predict(np.asarray(x, float)[None]).items()}
+        return self.tie_sum(pred)
+
+    def search(self, surfaces, box: tuple[np.ndarray, np.ndarray], centre: Mapping,
+               x_centre: np.ndarray) -> tuple[PolishResult, np.ndarray]:
+        """The surfaces' lexicographic candidate in ``box`` from the simulated ``centre``."""
+        scale = float(np.ptp(surfaces.surfaces_[self.objective].y_)) or 1.0
+        slack = max(self.slack(centre["simulated"]), 1e-9 * scale)
+        x0 = np.clip(np.asarray(x_centre, float), box[0], box[1])
+        res = polish_on_surfaces(surfaces, box[0], box[1], self.objective, self.sense, self.tie,
+                                 self.constraints, x0, tol=slack)
+        return res, res.x_after

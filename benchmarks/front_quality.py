@@ -7,10 +7,17 @@ non-dominated fronts of
 
 on ZDT1, ZDT2 and ZDT3 (disconnected front; Zitzler, Deb & Thiele 2000), normalised by the true
 utopia and nadir, reference point 1.1 (workflows/search/indicators.py). Prints the figures and the
-ratios ours / NSGA-II-direct. The police study is not run here (6+ minutes on 2 cores): see
-docs/search.md.
+ratios ours / NSGA-II-direct.
+
+The police row (``--police RESULTS``): (a) is read from a finished police study's campaign (every
+simulation of the study: DOE, optima, front; the fuel / EPNL non-dominated set of them), (b) runs
+NSGA-II on the mission simulator through a campaign of its own (``--police-nsga2-dir``, reused between
+runs: a resumed run simulates nothing twice) with ``--police-sims`` simulations (default 5x ours:
+hours on 2 cores; pass fewer for a reduced run, the budget is printed). Both fronts are normalised by
+the utopia and nadir of their union (no true front is known).
 
     python benchmarks/front_quality.py [--dim 6] [--doe 60] [--budget 42] [--problems zdt1,zdt2,zdt3]
+    python benchmarks/front_quality.py --problems none --police results/police [--police-sims 600]
 """
 
 from __future__ import annotations
@@ -85,15 +92,61 @@ def nsga2_direct(name: str, dim: int, evaluations: int, pop: int = 40):
     return np.atleast_2d(res.F), evaluations
 
 
+class PoliceDirect(PymooProblem):
+    """The police study's fuel / EPNL on the mission simulator, through a campaign (``ctx``)."""
+
+    def __init__(self, ctx) -> None:
+        space = ctx.space
+        super().__init__(n_var=len(space.names), n_obj=2, xl=space.lower, xu=space.upper)
+        self.ctx = ctx
+
+    def _evaluate(self, X, out, *args, **kwargs):
+        recs = self.ctx.evaluate(np.atleast_2d(X), step="nsga2_direct")
+        out["F"] = np.array([[r.outputs["fuel_kg"], r.outputs["epnl_db"]] if r.status == "ok" else [1e9, 1e9]
+                             for r in recs])
+
+
+def police_row(results: Path, sims: int | None, nsga_dir: Path, jobs: int, pop: int = 40) -> None:
+    """The police row (module docstring)."""
+    from workflows.pipeline import Context
+
+    study = load_study(HERE.parent / "studies" / "police.yaml")
+    with Campaign(results) as c:
+        recs = [r for r in c.records() if r.status == "ok" and "epnl_db" in r.outputs]
+    ours = np.array([[r.outputs["fuel_kg"], r.outputs["epnl_db"]] for r in recs])
+    n_ours = len(recs)
+    n = sims if sims is not None else 5 * n_ours
+    t = time.perf_counter()
+    with Context(study, nsga_dir, RunOptions(jobs=jobs, quiet=True, progress=False)) as ctx:
+        res = minimize(PoliceDirect(ctx), NSGA2(pop_size=pop), ("n_eval", n), seed=1, verbose=False)
+    direct = np.atleast_2d(res.F)
+    direct = direct[direct[:, 0] < 1e8]
+    F_ours, F_direct = ours[nondominated(ours)], direct[nondominated(direct)] if len(direct) else direct
+    both = np.vstack([F_ours, F_direct]) if len(F_direct) else F_ours
+    lo, hi = both[nondominated(both)].min(axis=0), both[nondominated(both)].max(axis=0)
+    hv_ours, hv_direct = hypervolume(F_ours, lo, hi), hypervolume(F_direct, lo, hi) if len(F_direct) else 0.0
+    print(f"{'police':<7} {'(a) ours: study as run':<26} {n_ours:>6d} {hv_ours:>8.4f} {'-':>8} {'-':>6}")
+    print(f"{'police':<7} {f'(b) NSGA-II direct, {n / n_ours:.2g}x':<26} {n:>6d} {hv_direct:>8.4f} {'-':>8} "
+          f"{time.perf_counter() - t:>6.0f}")
+    ratio = f"{hv_ours / hv_direct:.3f}" if hv_direct > 0 else "inf (NSGA-II direct: hypervolume 0)"
+    print(f"police  ratio HV ours / NSGA-II direct with {n} simulations ({n / n_ours:.2g}x ours): {ratio}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dim", type=int, default=6)
     ap.add_argument("--doe", type=int, default=60)
     ap.add_argument("--budget", type=int, default=42)
-    ap.add_argument("--problems", default="zdt1,zdt2,zdt3")
+    ap.add_argument("--problems", default="zdt1,zdt2,zdt3", help="comma-separated, or none")
+    ap.add_argument("--police", type=Path, help="a finished police study's results folder")
+    ap.add_argument("--police-sims", type=int, help="NSGA-II direct simulations (default 5x ours)")
+    ap.add_argument("--police-nsga2-dir", type=Path, default=Path("results/police-nsga2-direct"))
+    ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     print(f"{'problem':<7} {'method':<26} {'sims':>6} {'HV':>8} {'IGD':>8} {'s':>6}")
-    for name in args.problems.split(","):
+    if args.police is not None:
+        police_row(args.police, args.police_sims, args.police_nsga2_dir, args.jobs)
+    for name in [] if args.problems == "none" else args.problems.split(","):
         ref = fp.true_front(name)
         utopia, nadir = ref.min(axis=0), ref.max(axis=0)
         rows = {}

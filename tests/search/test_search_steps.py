@@ -82,12 +82,15 @@ def test_optimum_is_verified_by_simulation(zdt_run):
     o = zdt_run[2]["steps"]["f2_opt"]
     assert o["status"] == "ok"
     x = o["design"]
-    # the lexicographic optimum (tie-break f1, the study's other objective): f2 within the polish
-    # tolerance (0.1 % of its training range) of the ZDT1 minimum 0, on the front f2 = 1 - sqrt(f1)
-    tol = o["polish"]["tolerance"]
-    assert o["polish"]["tie_break"] == ["f1"] and 0 < tol < 0.02
+    # the lexicographic optimum (tie-break f1, the study's other objective): f2 within the tolerance
+    # (by default f2's leave-one-out RMS error on rsm) of the simulated minimum, on the front
+    # f2 = 1 - sqrt(f1)
+    tol, polish = o["polish"]["tolerance"], o["polish"]
+    loo = zdt_run[2]["steps"]["rsm"]["outputs"]["f2"]["validation"]["rms_error"]
+    assert polish["tie_break"] == ["f1"] and polish["tolerance_source"] == "loo" and tol == loo
     assert x["x2"] < 1e-3 and x["x3"] < 1e-3
-    assert -1e-9 <= o["simulated"]["f2"] <= tol + 1e-4
+    assert polish["objective_limit"] == pytest.approx(polish["before"]["simulated"]["f2"] + tol)
+    assert -1e-9 <= o["simulated"]["f2"] <= polish["objective_limit"] + 1e-12
     assert o["simulated"]["f2"] == pytest.approx(1 - o["simulated"]["f1"] ** 0.5, abs=1e-3)
     assert o["polish"]["before"]["simulated"]["f1"] >= o["simulated"]["f1"] - 1e-9
     assert o["rsm_error_pct"]["f1"] == pytest.approx(0.0, abs=1e-6)

@@ -59,7 +59,8 @@ def test_screen_drops_points_dominated_by_a_simulation():
     reasons, flags = screen_front(F, [True, True, False, True], [False] * 4, S, ["abc"],
                                   [0.1, 2.0, None, 0.2], 1.0)
     assert reasons[0] is None and reasons[3] is None and flags[0] is None
-    assert reasons[1] is None and "RSM error" in flags[1]   # simulated: kept, flagged
+    # simulated with an RSM error above the threshold: excluded and flagged
+    assert "RSM error 2 % above the threshold 1 %" in reasons[1] and "RSM error" in flags[1]
     assert "dominated by the simulated design abc" in reasons[2]
     # a point not simulated when the refinement did not converge is not trusted
     reasons, _ = screen_front(F[:1], [False], [False], S, ["abc"], [None], 1.0, trust_predictions=False)

@@ -149,7 +149,8 @@ def format_selection(entry: dict) -> str:
     met = entry.get("accepted_trade_met")
     if met:
         lines.append(f"accepted trade: {met['objective']} simulated {_fmt(met['simulated'])} against the "
-                     f"limit {_fmt(met['limit'])}: {'met' if met['met'] else 'NOT met'}")
+                     f"limit {_fmt(met['limit'])} (tolerance {met['tolerance_pct']:g} %): "
+                     f"{'met' if met['met'] else 'NOT met'}")
     if entry.get("replaced_by_front_point") is not None:
         lines.append(f"replaced: {entry['replacement_reason']}")
     return "\n".join(lines)

@@ -1,8 +1,10 @@
 """Which points of a front a designer can trust: a point is dropped when a simulated design of the
 step dominates it (simulated values where the point was simulated, else its RSM prediction), when its
-simulation failed, or when it was not simulated and the refinement did not reach its threshold (its
-prediction is not trusted). A simulated point whose RSM error is above the threshold is flagged,
-not dropped: its values are simulations. The Pareto model and the selections use the kept points."""
+simulation failed, when it was not simulated and the refinement did not reach its threshold (its
+prediction is not trusted), or when it was simulated with an RSM error above the threshold: its values
+are simulations, but its NBI subproblem was solved on surfaces that are wrong there, so it is not
+known to be the subproblem's solution (a better design may lie beside it; such a point is also
+flagged). The Pareto model and the selections use the kept points."""
 
 from __future__ import annotations
 
@@ -29,9 +31,9 @@ def screen_front(F: np.ndarray, simulated: Sequence[bool], failed: Sequence[bool
     """Per point of ``F`` (minimised objectives: simulated where ``simulated``, else predicted), the
     reason it is excluded (or None) and a flag (or None). ``F_sim_all``: every simulated design of the
     step (``labels`` name them); ``errors_pct``: the refinement criterion per point (None where not
-    simulated). A simulated point whose RSM error is above ``threshold_pct`` is kept (its values are
-    simulations) but flagged; a point that was not simulated is excluded unless ``trust_predictions``
-    (the refinement converged, or there was none)."""
+    simulated). A simulated point whose RSM error is above ``threshold_pct`` is excluded and flagged;
+    a point that was not simulated is excluded unless ``trust_predictions`` (the refinement converged,
+    or there was none)."""
     F = np.atleast_2d(np.asarray(F, dtype=float))
     S = np.atleast_2d(np.asarray(F_sim_all, dtype=float)) if len(F_sim_all) else np.empty((0, F.shape[1]))
     both = np.vstack([F, S]) if len(S) else F
@@ -51,6 +53,8 @@ def screen_front(F: np.ndarray, simulated: Sequence[bool], failed: Sequence[bool
             reasons.append(f"{what} objectives dominated by the simulated design {labels[j]}")
         elif not simulated[i] and not trust_predictions:
             reasons.append("not simulated, and the refinement did not reach its threshold")
+        elif flags[-1] is not None:
+            reasons.append(f"simulated, but its {flags[-1]}: not known to solve its subproblem")
         else:
             reasons.append(None)
     return reasons, flags

@@ -11,6 +11,7 @@ Selections outside the front raise :class:`SelectionError`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq
@@ -85,3 +86,13 @@ def select_accepted_increase(
             s = 0.0
     sel = select_trade(model, float(s))
     return Selection(sel.s, sel.design, sel.objectives, sel.outputs, float(limit))
+
+
+def accepted_trade(objective: str, value: float, limit: float, tol_pct: float) -> dict[str, Any]:
+    """Whether a simulated ``value`` of ``objective`` meets an accepted increase's ``limit`` (minimised):
+    met when at most ``tol_pct`` percent of ``|limit|`` above it (the simulation's reproducibility;
+    :mod:`workflows.steps.select`). Returns the limit, the value, the tolerance (objective units and
+    percent), the excess over the limit and ``met``."""
+    tol = tol_pct / 100.0 * abs(limit)
+    return {"objective": objective, "limit": limit, "simulated": value, "tolerance": tol,
+            "tolerance_pct": tol_pct, "excess": value - limit, "met": bool(value <= limit + tol)}

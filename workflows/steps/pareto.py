@@ -48,14 +48,22 @@ from typing import Any
 import numpy as np
 
 from simulators.errors import InputError
+from workflows.search.front_refine import (
+    FrontHooks,
+    FrontRefinement,
+    front_errors,
+    refine_front,
+    verified_indices,
+)
 from workflows.search.front_screen import screen_front
-from workflows.search.indicators import front_indicators, hypervolume
+from workflows.search.indicators import front_indicators
 from workflows.search.nbi import NBI, spacing_cv
 from workflows.search.nsga2 import NSGA2Settings, nsga2_front
 from workflows.search.surface_problem import surface_problem
-from workflows.search.verification import refinement_error_pct, rsm_errors_pct
+from workflows.search.verification import rsm_errors_pct
 from workflows.steps.artifacts import earlier_artifact, require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.pareto_options import parse_front_refinement, parse_nsga2
 from workflows.steps.records import record_entry, simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step
 from workflows.steps.search_options import (
@@ -69,20 +77,6 @@ from workflows.steps.search_options import (
 from workflows.steps.surrogate import load_surfaces
 
 _KEYS = (*SEARCH_KEYS, "objectives", "points", "verify", "anchors_from_optima", "refine", "method", "nsga2")
-_NSGA2_KEYS = ("population", "generations", "seed")
-_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget")
-
-
-@dataclass(frozen=True)
-class FrontRefinement:
-    """Options of the front's refinement loop (module docstring); ``per_round`` None: every point of
-    the front (``all``); ``outputs`` None: every fitted output."""
-
-    max_error_pct: float = 0.5
-    budget: int = 60
-    per_round: int | None = None
-    outputs: tuple[str, ...] | None = None
-    nugget: float = 1e-5
 
 
 @dataclass(frozen=True)
@@ -96,15 +90,6 @@ class ParetoOptions:
     refine: FrontRefinement | None = None
     method: str = "nbi"
     nsga2: NSGA2Settings = NSGA2Settings()
-
-
-def verified_indices(n: int, k: int) -> list[int]:
-    """``k`` indices evenly spread over ``range(n)``, both ends included."""
-    if k <= 0 or n == 0:
-        return []
-    if k >= n:
-        return list(range(n))
-    return sorted(set(np.round(np.linspace(0, n - 1, k)).astype(int).tolist()))
 
 
 class ParetoStep(Step):
@@ -255,8 +240,8 @@ class ParetoStep(Step):
         errors, threshold, trusted = None, None, True
         if o.refine is not None:
             used = saved["surfaces"] if saved.get("surfaces") is not None else surfaces
-            errors = [front_errors(saved, [i], [by_index[i]], used, o.refine.outputs)[0] if sim else None
-                      for i, sim in enumerate(simulated)]
+            errors = [front_errors(saved, [i], [simulated_outputs(by_index[i])], [by_index[i].status], used,
+                                   o.refine.outputs)[0] if sim else None for i, sim in enumerate(simulated)]
             threshold, trusted = o.refine.max_error_pct, bool(saved.get("converged"))
         reasons, flags = screen_front(F, simulated, failed, S, [r.key[:12] for r in recs], errors, threshold,
                                       trusted)
@@ -268,13 +253,6 @@ class ParetoStep(Step):
         utopia, nadir = np.asarray(saved["utopia"]) * sign, np.asarray(saved["nadir"]) * sign
         predicted = np.asarray(saved["F"]) * sign
         return front_indicators(kept_sim, predicted, utopia, nadir).as_dict()
-
-    def _best_round(self, history) -> int:
-        """The round whose simulated front points have the largest hypervolume (the later on ties):
-        an unconverged refit can make the next front worse in simulation than an earlier one."""
-        o: ParetoOptions = self.options
-        hv = _round_hypervolumes(o.objectives, o.senses, history)
-        return max(range(len(hv)), key=lambda i: (round(hv[i], 12), i))
 
     def _solve(self, ctx: StepContext, surfaces, *, anchors_x=None, warm_start=None):
         o: ParetoOptions = self.options
@@ -315,88 +293,27 @@ class ParetoStep(Step):
         }
 
     def _refine(self, ctx: StepContext, surfaces, result, front: dict[str, Any]) -> dict[str, Any]:
-        """The refinement loop (module docstring): simulate, check, refit, solve again (warm start)."""
+        """The refinement loop (:func:`workflows.search.front_refine.refine_front`) wired to the
+        campaign (simulations of this step) and to this step's refits and solver."""
         o: ParetoOptions = self.options
-        r: FrontRefinement = o.refine
-        rounds: list[dict[str, Any]] = []
-        seen: set[str] = set()
-        used = 0  # new simulations after the first round
-        total = 0
-        converged = stalled = False
-        history: list[tuple[dict[str, Any], Any, list]] = []   # per round: front, surfaces, simulations
-        while True:  # at most budget + 1 rounds: each after the first adds a simulation or stops
-            n = len(front["X"])
-            k = n if r.per_round is None else min(r.per_round, n)
-            if rounds:
-                k = min(k, r.budget - used)
-            chosen = verified_indices(n, k)
-            records = ctx.evaluate(front["X"][chosen], step=self.name) if chosen else []
-            added = len({rec.key for rec in records} - seen)
-            seen |= {rec.key for rec in records}
-            total += added
-            if rounds:
-                used += added
-            worst, rms_err, where = front_errors(front, chosen, records, surfaces, r.outputs)
-            rounds.append(
-                {
-                    "round": len(rounds),
-                    "points": n,
-                    "verified": len(chosen),
-                    "simulations_added": added,
-                    "max_error_pct": worst if np.isfinite(worst) else None,
-                    "rms_error_pct": rms_err,
-                    "worst": where,
-                }
-            )
-            ctx.log(
-                f"{self.name}: refinement round {len(rounds) - 1}: {n} points, {len(chosen)} simulated "
-                f"({added} new), largest RSM error {worst:.3g} % ({where}), RMS {rms_err:.3g} %"
-            )
-            front["verified"] = chosen
-            history.append((front, surfaces, [simulated_outputs(rec) for rec in records]))
-            complete = len(chosen) == (n if r.per_round is None else min(r.per_round, n))
-            if worst <= r.max_error_pct and complete:
-                converged = True
-                break
-            if used >= r.budget or len(rounds) > r.budget:
-                break
-            if len(rounds) > 1 and added == 0:  # the front repeats simulated designs: no new data
-                stalled = True
-                ctx.log(f"{self.name}: refinement stalled: round {len(rounds) - 1} simulated no new design")
-                break
-            surfaces = refit_with_step(
-                ctx, surfaces, o.search.surrogate, self.name, min_nugget=krg_nuggets(surfaces, r.nugget)
-            )
-            result = self._solve(ctx, surfaces, warm_start=result)
-            front = self._front(surfaces, result)
-        best = len(history) - 1 if converged else self._best_round(history)
-        front, surfaces = history[best][0], history[best][1]
-        if best != len(history) - 1:
-            ctx.log(f"{self.name}: refinement not converged: the front of round {best} is reported, its "
-                    "simulated points have the largest hypervolume of all rounds")
-        return {
-            **front,
-            "reported_round": best,
-            "rounds": rounds,
-            "extra_simulations": used,
-            "simulations": total,
-            "converged": converged,
-            "stalled": stalled,
-            "surfaces": surfaces,
-        }
 
+        def simulate(X):
+            records = ctx.evaluate(X, step=self.name)
+            sims = [simulated_outputs(r) for r in records]
+            return [r.key for r in records], sims, [r.status for r in records]
 
-def _round_hypervolumes(objectives, senses, history) -> list[float]:
-    """Hypervolume of each round's simulated front points (normalised by the range of every round's
-    simulated objectives, minimised): which round's front is best in simulation."""
-    sign = np.array([-1.0 if s == "maximise" else 1.0 for s in senses])
-    per_round = [np.array([[sim[n] for n in objectives] for sim in sims if sim], dtype=float).reshape(-1, len(
-        objectives)) * sign for _, _, sims in history]
-    every = np.vstack(per_round)
-    if not len(every):
-        return [0.0] * len(history)
-    lo, hi = every.min(axis=0), every.max(axis=0)
-    return [hypervolume(F, lo, hi) if len(F) else 0.0 for F in per_round]
+        hooks = FrontHooks(
+            simulate=simulate,
+            refit=lambda s: refit_with_step(ctx, s, o.search.surrogate, self.name,
+                                            min_nugget=krg_nuggets(s, o.refine.nugget)),
+            solve=lambda s, warm: self._solve(ctx, s, warm_start=warm),
+            front=self._front,
+            log=lambda message: ctx.log(f"{self.name}: {message}"),
+        )
+        out = refine_front(front, surfaces, result, o.refine, hooks, o.objectives, o.senses)
+        return {**out.front, "reported_round": out.reported_round, "rounds": out.rounds,
+                "extra_simulations": out.extra_simulations, "simulations": out.simulations,
+                "converged": out.converged, "stalled": out.stalled, "surfaces": out.surfaces}
 
 
 def better_than_optima(ctx: StepContext, o: ParetoOptions, points) -> list[dict[str, Any]]:
@@ -426,88 +343,6 @@ def better_than_optima(ctx: StepContext, o: ParetoOptions, points) -> list[dict[
                               "point": index, "front_value": float(value),
                               "better_pct": 100.0 * abs(value - optimum) / abs(optimum) if optimum else None})
     return notes
-
-
-def front_errors(front, chosen, records, surfaces, outputs) -> tuple[float, float, str | None]:
-    """The refinement criterion over the simulated front points: the largest RSM error over the points
-    and ``outputs`` (all predicted outputs when None; Eq. 7.3, or percent of the training range where
-    a simulated value is 0: :func:`workflows.search.verification.refinement_error_pct`), the RMS of the
-    errors over points and outputs, and where the largest is ("point I OUTPUT"). Infinite when a
-    point could not be simulated."""
-    worst, where, errors = 0.0, None, []
-    for i, rec in zip(chosen, records, strict=True):
-        sim = simulated_outputs(rec)
-        if not sim:
-            return float("inf"), float("nan"), f"point {i} {rec.status}"
-        for name, values in front["predicted"].items():
-            if outputs is not None and name not in outputs:
-                continue
-            pred = {name: float(values[i])}
-            e = refinement_error_pct(
-                {"predicted": pred, "simulated": sim, "rsm_error_pct": rsm_errors_pct(pred, sim)}, surfaces
-            )
-            errors.append(e)
-            if e > worst:
-                worst, where = e, f"point {i} {name}"
-    rms_err = float(np.sqrt(np.mean(np.square(errors)))) if errors else float("nan")
-    return worst, rms_err, where
-
-
-def parse_nsga2(raw: Any, where: OptionContext) -> NSGA2Settings:
-    """``nsga2: {population: 100, generations: 200, seed: 1}`` of a pareto step (``method: nsga2``)."""
-    key = f"{where.key}.nsga2"
-    if not isinstance(raw, Mapping):
-        raise InputError(where.file, key, "a mapping of NSGA-II options", got=raw)
-    values = {}
-    for name, v in raw.items():
-        if name not in _NSGA2_KEYS:
-            raise InputError(where.file, f"{key}.{name}", f"one of {', '.join(_NSGA2_KEYS)}", got=name)
-        low = {"population": 4, "generations": 1, "seed": 0}[name]
-        if isinstance(v, bool) or not isinstance(v, int) or v < low:
-            raise InputError(where.file, f"{key}.{name}", f"an integer >= {low}", got=v)
-        values[name] = v
-    return NSGA2Settings(**values)
-
-
-def parse_front_refinement(raw: Any, where: OptionContext, verify: int) -> FrontRefinement | None:
-    """``refine`` of a pareto step: false / true / a mapping of :class:`FrontRefinement` options;
-    ``per_round`` defaults to the step's ``verify``."""
-    key = f"{where.key}.refine"
-    if raw is False or raw is None:
-        return None
-    if raw is True:
-        raw = {}
-    if not isinstance(raw, Mapping):
-        raise InputError(where.file, key, "false, true or a mapping of refinement options", got=raw)
-    for name in raw:
-        if name not in _REFINE_KEYS:
-            raise InputError(where.file, f"{key}.{name}", f"one of {', '.join(_REFINE_KEYS)}", got=name)
-    values: dict[str, Any] = {}
-    v = raw.get("max_error_pct", FrontRefinement.max_error_pct)
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-        raise InputError(where.file, f"{key}.max_error_pct", "a positive percentage", got=v)
-    values["max_error_pct"] = float(v)
-    v = raw.get("budget", FrontRefinement.budget)
-    if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-        raise InputError(where.file, f"{key}.budget", "a positive integer", got=v)
-    values["budget"] = v
-    v = raw.get("per_round", verify)
-    if v != "all" and (isinstance(v, bool) or not isinstance(v, int) or v < 2):
-        raise InputError(
-            where.file, f"{key}.per_round", "all or an integer >= 2 (both ends; default: verify)", got=v
-        )
-    values["per_round"] = None if v == "all" else v
-    v = raw.get("outputs")
-    if v is not None:
-        if not isinstance(v, list) or not v or any(n not in where.outputs for n in v):
-            expected = f"a list of outputs of the study ({', '.join(where.outputs)})"
-            raise InputError(where.file, f"{key}.outputs", expected, got=v)
-        values["outputs"] = tuple(v)
-    v = raw.get("nugget", FrontRefinement.nugget)
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v < 1:
-        raise InputError(where.file, f"{key}.nugget", "a number in [0, 1) (0: the surfaces' own)", got=v)
-    values["nugget"] = float(v)
-    return FrontRefinement(**values)
 
 
 def anchor_starts(ctx: StepContext, o: ParetoOptions) -> dict[str, dict[str, float]] | None:

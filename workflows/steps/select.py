@@ -9,10 +9,17 @@ Options (``pareto_model`` required, then exactly one way to choose):
 - shorthand ``accept_<stem>_increase_pct: 3`` (relative) or ``accept_<stem>_increase[_<unit>]: 1.5``
   (absolute), where ``<stem>`` is the objective's name without its unit suffix (``fuel`` for ``fuel_kg``).
 
+``accept_tol_pct`` (default 0.01): with an accepted increase, the simulated objective meets the limit
+when it is at most this many percent of the limit above it. The default is the reproducibility of an
+iterated simulation at the thesis' convergence tolerance 1e-4 (the mission's fuel iteration stops
+when successive fuel estimates differ by less than 1e-4 relative, Eq. 6.3: the simulated fuel is
+not determined more closely than that), so a design 0.005 % over is not "missing" a 3 % trade.
+
 Summary entry: the choice, the trade parameter, the design, the model's predicted outputs, the
 simulated outputs, their change against the baseline (Eq. 7.4), the Pareto-model relative error per
 output (Eq. 7.3) and its RMS; ``accepted_trade_met`` (an accepted increase: the limit, the simulated
-value, met or not); when a kept simulated front point dominates the simulated design,
+value, ``tolerance`` (objective units) and ``tolerance_pct``, ``excess`` (simulated minus limit), met
+or not); when a kept simulated front point dominates the simulated design,
 ``dominated_by_front_point``, ``replaced_by_front_point``, ``replacement_reason`` and the model's
 own choice (``model_choice``): the selection is that simulated front point.
 """
@@ -27,7 +34,12 @@ from typing import Any
 import numpy as np
 
 from simulators.errors import InputError
-from workflows.search.selection import SelectionError, select_accepted_increase, select_trade
+from workflows.search.selection import (
+    SelectionError,
+    accepted_trade,
+    select_accepted_increase,
+    select_trade,
+)
 from workflows.search.selection_guard import guard_selection
 from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.base import OptionContext, Step, StepContext
@@ -36,6 +48,8 @@ from workflows.steps.records import baseline_outputs, record_entry, simulated_ou
 
 _VALUE = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(%|[A-Za-z_/]*)\s*$")
 _SHORTHAND = re.compile(r"^accept_(.+?)_increase(?:_([A-Za-z]+))?$")
+#: percent of the limit by which a simulated objective may exceed an accepted increase (module docstring)
+ACCEPT_TOL_PCT = 0.01
 
 
 @dataclass(frozen=True)
@@ -88,6 +102,7 @@ def resolve_objective(stem: str, outputs, file: str | None, key: str) -> str:
 class SelectOptions:
     pareto_model: str
     request: SelectRequest
+    accept_tol_pct: float = ACCEPT_TOL_PCT
 
 
 class SelectStep(Step):
@@ -106,8 +121,11 @@ class SelectStep(Step):
                 got=model,
             )
         requests = []
+        tol = raw.get("accept_tol_pct", ACCEPT_TOL_PCT)
+        if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not tol > 0:
+            raise InputError(f, f"{k}.accept_tol_pct", "a positive percentage of the accepted limit", got=tol)
         for key, value in raw.items():
-            if key == "pareto_model":
+            if key in ("pareto_model", "accept_tol_pct"):
                 continue
             if key == "trade":
                 if not isinstance(value, (int, float)) or isinstance(value, bool) or not 0 <= value <= 1:
@@ -134,8 +152,8 @@ class SelectStep(Step):
                     raise InputError(
                         f,
                         f"{k}.{key}",
-                        "one of the select options pareto_model, trade, "
-                        "accept_increase, accept_<objective>_increase_pct",
+                        "one of the select options pareto_model, trade, accept_increase, "
+                        "accept_<objective>_increase_pct, accept_tol_pct",
                         got=key,
                     )
                 name = resolve_objective(m.group(1), where.outputs, f, f"{k}.{key}")
@@ -150,14 +168,14 @@ class SelectStep(Step):
                 "exactly one of trade, accept_increase or accept_<objective>_increase_pct",
                 got=len(requests),
             )
-        return SelectOptions(model, requests[0])
+        return SelectOptions(model, requests[0], float(tol))
 
     def run(self, ctx: StepContext) -> dict[str, Any]:
         o: SelectOptions = self.options
         model = load_pareto_model(ctx, o.pareto_model, f"pipeline.{self.name}.pareto_model")
         return perform_selection(
             ctx, model, o.request, step=self.name, file=str(ctx.study.file), key=f"pipeline.{self.name}",
-            model_step=o.pareto_model,
+            model_step=o.pareto_model, accept_tol_pct=o.accept_tol_pct,
         )
 
 
@@ -169,7 +187,7 @@ def front_points_of(ctx: StepContext, model_step: str | None) -> list[dict[str, 
 
 def perform_selection(
     ctx: StepContext, model, request: SelectRequest, *, step: str, file: str | None, key: str,
-    model_step: str | None = None,
+    model_step: str | None = None, accept_tol_pct: float = ACCEPT_TOL_PCT,
 ) -> dict[str, Any]:
     """Choose on ``model``, simulate the design through the campaign, compare (Tables 7.14 / 7.15).
     When a kept simulated point of the model's front dominates the simulated design, the selection
@@ -197,7 +215,9 @@ def perform_selection(
     simulated = simulated_outputs(record)
     baseline = baseline_outputs(ctx, step)
     front_points = front_points_of(ctx, model_step)
-    guard = guard_selection(simulated, model.objectives, front_points, request.objective, sel.limit)
+    tol = None if sel.limit is None else accept_tol_pct / 100.0 * abs(sel.limit)
+    guard = guard_selection(simulated, model.objectives, front_points, request.objective,
+                            None if sel.limit is None else sel.limit + tol)
     model_choice = None
     design = ctx.space.as_dict(sel.design)
     if guard.replacement is not None:
@@ -209,8 +229,7 @@ def perform_selection(
         record = ctx.evaluate(ctx.space.as_vector(design)[None], step=step)[0]
     met = None
     if request.objective is not None and simulated and sel.limit is not None:
-        met = {"objective": request.objective, "limit": sel.limit, "simulated": simulated[request.objective],
-               "met": bool(simulated[request.objective] <= sel.limit + 1e-9 * max(1.0, abs(sel.limit)))}
+        met = accepted_trade(request.objective, simulated[request.objective], sel.limit, accept_tol_pct)
     return {
         "dominated_by_front_point": guard.dominated_by,
         "replaced_by_front_point": guard.replacement,

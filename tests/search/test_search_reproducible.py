@@ -25,7 +25,8 @@ outputs:
 pipeline:
   - {name: doe, step: doe, samples: 24, seed: 5}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
-  - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2, restarts: 1, refine: {budget: 4}}
+  - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2, restarts: 1,
+     refine: {budget: 4, polish_budget: 4}}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 7, verify: 7,
      refine: {budget: 7, per_round: all}}
   - {name: front_model, step: pareto_model, pareto: front}

@@ -119,3 +119,51 @@ def test_bad_method_options_exit_2(tmp_path, capsys, front, key):
     assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err.strip()
     assert key in err and str(path) in err and "Traceback" not in err and len(err.splitlines()) == 1
+
+
+POINTS_STUDY = """\
+name: zdt-points
+adapter: {name: analytic, config: {problem: zdt1, dimension: 3}}
+variables:
+  x1: {bounds: [0, 1], baseline: 0.5}
+  x2: {bounds: [0, 1], baseline: 0.5}
+  x3: {bounds: [0, 1], baseline: 0.5}
+outputs:
+  f1: {sense: minimise}
+  f2: {sense: minimise}
+pipeline:
+  - {name: doe, step: doe, samples: 30, seed: 2}
+  - {name: rsm, step: surrogate, data: doe, method: rbf}
+  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 9, verify: 9,
+     refine: {budget: 9, point_sweeps: SWEEPS}}
+"""
+
+
+def test_points_above_the_threshold_are_refined_or_excluded(tmp_path):
+    """ZDT1 (front f2 = 1 - sqrt(f1) at x2 = x3 = 0): with a refinement budget too small to converge,
+    points whose RSM error stays above the threshold are excluded; with per-point trust regions
+    (``point_sweeps``) each is validated or moved, and every kept point has an RSM error within the
+    threshold and lies on the true front."""
+    kept = {}
+    for sweeps in (0, 6):
+        path = tmp_path / f"study{sweeps}.yaml"
+        path.write_text(POINTS_STUDY.replace("SWEEPS", str(sweeps)), encoding="utf-8")
+        opts = RunOptions(jobs=1, quiet=True, progress=False)
+        entry = run_pipeline(load_study(path), tmp_path / f"r{sweeps}", opts)["steps"]["front"]
+        threshold = entry["refinement"]["max_error_pct"]
+        assert not entry["refinement"]["converged"]
+        points = [p for p in entry["points"] if p["excluded"] is None]
+        for p in entry["points"]:
+            if p["excluded"] is not None and "RSM error" in p["excluded"]:
+                assert p["flag"] is not None
+        for p in points:
+            f1, f2 = p["simulated"]["f1"], p["simulated"]["f2"]
+            assert f2 == pytest.approx(1 - f1**0.5, abs=1e-3)
+            error = p.get("point_refinement_error_pct")
+            assert error is None or error <= threshold
+        kept[sweeps] = len(points)
+        if sweeps:
+            refined = entry["refinement"]["point_refinement"]
+            assert refined and entry["refinement"]["point_simulations"] > 0
+            assert all(q["error_before_pct"] > threshold for q in refined)
+    assert kept[0] < 9 and kept[6] > kept[0]

@@ -24,13 +24,16 @@ from workflows.search.verification import refinement_error_pct, rsm_errors_pct
 @dataclass(frozen=True)
 class FrontRefinement:
     """Options of the loop; ``per_round`` None: every point of the front (``all``); ``outputs``
-    None: every fitted output."""
+    None: every fitted output; ``point_sweeps``: sweeps of the per-point trust regions on the
+    reported front's points above the threshold (:mod:`workflows.search.front_points_refine`; 0:
+    none)."""
 
     max_error_pct: float = 0.5
     budget: int = 60
     per_round: int | None = None
     outputs: tuple[str, ...] | None = None
     nugget: float = 1e-5
+    point_sweeps: int = 0
 
 
 @dataclass(frozen=True)

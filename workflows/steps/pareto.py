@@ -63,6 +63,8 @@ from workflows.search.surface_problem import surface_problem
 from workflows.search.verification import rsm_errors_pct
 from workflows.steps.artifacts import earlier_artifact, require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.front_points import refine_front_points
+from workflows.steps.front_vs_optima import anchor_starts, better_than_optima, ends_vs_optima
 from workflows.steps.pareto_options import parse_front_refinement, parse_nsga2
 from workflows.steps.records import record_entry, simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step
@@ -96,7 +98,7 @@ class ParetoStep(Step):
     """NBI front on the surfaces; selected points simulated."""
 
     kind = "pareto"
-    version = "4"
+    version = "5"
     upstream = ("search.surrogate",)
     artifact_shape = {"X": (list, np.ndarray), "F": (list, np.ndarray), "predicted": dict, "anchors": dict,
                       "utopia": list, "nadir": list, "infeasible": list}
@@ -150,6 +152,8 @@ class ParetoStep(Step):
             saved = self._front(surfaces, result)
             if o.refine is not None:
                 saved = self._refine(ctx, surfaces, result, saved)
+                if o.refine.point_sweeps > 0:
+                    saved = refine_front_points(ctx, self.name, o, surfaces, saved)
             ctx.log(
                 f"{self.name}: {len(saved['X'])} Pareto points, {len(saved['infeasible'])} infeasible "
                 f"subproblems, {saved['dominated']} dominated"
@@ -198,6 +202,7 @@ class ParetoStep(Step):
             "kept_points": sum(p["excluded"] is None for p in points),
             "indicators": screen,
             "better_than_optima": better_than_optima(ctx, o, points),
+            "ends_vs_optima": ends_vs_optima(ctx, o, points),
             "artifact_hash": digest,
         }
         for note in entry["better_than_optima"]:
@@ -207,19 +212,7 @@ class ParetoStep(Step):
                 f"({note['optimum_value']:.6g}): that search found a local optimum"
             )
         if o.refine is not None:
-            r = o.refine
-            entry["refinement"] = {
-                "max_error_pct": r.max_error_pct,
-                "budget": r.budget,
-                "per_round": "all" if r.per_round is None else r.per_round,
-                "outputs": list(r.outputs) if r.outputs is not None else None,
-                "rounds": saved["rounds"],
-                "extra_simulations": saved["extra_simulations"],
-                "simulations": saved["simulations"],
-                "converged": saved["converged"],
-                "stalled": saved.get("stalled", False),
-                "reported_round": saved.get("reported_round"),
-            }
+            entry["refinement"] = front_refinement_entry(o.refine, saved)
         return entry
 
     # -------------------------------------------------------------------------------------------------
@@ -243,6 +236,10 @@ class ParetoStep(Step):
             errors = [front_errors(saved, [i], [simulated_outputs(by_index[i])], [by_index[i].status], used,
                                    o.refine.outputs)[0] if sim else None for i, sim in enumerate(simulated)]
             threshold, trusted = o.refine.max_error_pct, bool(saved.get("converged"))
+            for q in saved.get("point_refinement") or []:  # a point's own trust region validated it
+                if q["converged"] and simulated[q["index"]]:
+                    errors[q["index"]] = q["error_after_pct"]
+                    points[q["index"]]["point_refinement_error_pct"] = q["error_after_pct"]
         reasons, flags = screen_front(F, simulated, failed, S, [r.key[:12] for r in recs], errors, threshold,
                                       trusted)
         for p, why, flag in zip(points, reasons, flags, strict=True):
@@ -316,58 +313,23 @@ class ParetoStep(Step):
                 "converged": out.converged, "stalled": out.stalled, "surfaces": out.surfaces}
 
 
-def better_than_optima(ctx: StepContext, o: ParetoOptions, points) -> list[dict[str, Any]]:
-    """Earlier ``optimise`` steps of one of the front's objectives (same sense and constraints) whose
-    simulated optimum a simulated front point beats: the search found a local optimum, and the user
-    should know that the front holds a better design for that objective."""
-    notes = []
-    for objective, sense in zip(o.objectives, o.senses, strict=True):
-        sign = -1.0 if sense == "maximise" else 1.0
-        sims = [(p["index"], p["simulated"][objective]) for p in points
-                if p.get("simulated") and objective in p["simulated"]]
-        if not sims:
-            continue
-        index, value = min(sims, key=lambda item: sign * item[1])
-        for spec in ctx.study.pipeline:
-            entry = ctx.summary.get(spec.name)
-            if (spec.kind != "optimise" or entry is None or not entry.get("simulated")
-                    or spec.options.objective != objective or spec.options.sense != sense
-                    or spec.options.search.constraints != o.search.constraints):
-                continue
-            optimum = float(entry["simulated"][objective])
-            # a refined optimum is only as exact as its threshold: differences within it are not news
-            refine = spec.options.refine
-            margin = abs(optimum) * (refine.max_error_pct / 100.0 if refine is not None else 0.0)
-            if sign * value < sign * optimum - margin:
-                notes.append({"optimum_step": spec.name, "objective": objective, "optimum_value": optimum,
-                              "point": index, "front_value": float(value),
-                              "better_pct": 100.0 * abs(value - optimum) / abs(optimum) if optimum else None})
-    return notes
-
-
-def anchor_starts(ctx: StepContext, o: ParetoOptions) -> dict[str, dict[str, float]] | None:
-    """The verified designs of earlier ``optimise`` steps that searched each objective (same sense and
-    constraints; on any surrogate, as the anchors are polished on this step's surfaces), by step name
-    in objective order, to start the NBI anchor polish instead of new hybrid searches; None unless
-    every objective has one."""
-    found: dict[str, dict[str, float]] = {}
-    for objective, sense in zip(o.objectives, o.senses, strict=True):
-        for spec in ctx.study.pipeline:
-            opts = spec.options
-            entry = ctx.summary.get(spec.name)
-            if (
-                spec.kind == "optimise"
-                and entry is not None
-                and opts.objective == objective
-                and opts.sense == sense
-                and opts.search.constraints == o.search.constraints
-                and entry.get("simulated")
-            ):
-                found[spec.name] = entry["design"]
-                break
-        else:
-            return None
-    return found
+def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[str, Any]:
+    """The front refinement's options and record (rounds, simulations, convergence)."""
+    return {
+        "max_error_pct": r.max_error_pct,
+        "budget": r.budget,
+        "per_round": "all" if r.per_round is None else r.per_round,
+        "outputs": list(r.outputs) if r.outputs is not None else None,
+        "rounds": saved["rounds"],
+        "extra_simulations": saved["extra_simulations"],
+        "simulations": saved["simulations"],
+        "converged": saved["converged"],
+        "stalled": saved.get("stalled", False),
+        "reported_round": saved.get("reported_round"),
+        "point_sweeps": r.point_sweeps,
+        "point_refinement": saved.get("point_refinement"),
+        "point_simulations": saved.get("point_simulations"),
+    }
 
 
 def load_front(ctx: StepContext, step_name: str, where_key: str) -> tuple[dict[str, Any], str]:

@@ -13,7 +13,7 @@ from workflows.search.nsga2 import NSGA2Settings
 from workflows.steps.base import OptionContext
 
 _NSGA2_KEYS = ("population", "generations", "seed")
-_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget")
+_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget", "point_sweeps")
 
 
 def parse_nsga2(raw: Any, where: OptionContext) -> NSGA2Settings:
@@ -70,4 +70,8 @@ def parse_front_refinement(raw: Any, where: OptionContext, verify: int) -> Front
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v < 1:
         raise InputError(where.file, f"{key}.nugget", "a number in [0, 1) (0: the surfaces' own)", got=v)
     values["nugget"] = float(v)
+    v = raw.get("point_sweeps", FrontRefinement.point_sweeps)
+    if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 50:
+        raise InputError(where.file, f"{key}.point_sweeps", "an integer in [0, 50]", got=v)
+    values["point_sweeps"] = v
     return FrontRefinement(**values)

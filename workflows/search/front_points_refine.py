@@ -1,0 +1,147 @@
+"""Per-point trust regions on a front's simulated points whose RSM error is above the threshold.
+
+A front point solved on surfaces that are wrong there is not known to solve its NBI subproblem. Each
+such point ``i`` gets a local Pascoletti-Serafini subproblem (Pascoletti & Serafini, J. Optim. Theory
+Appl. 42, 1984) with its own simulated objectives ``s`` as the reference point and the direction
+towards the utopia: minimise ``t(x) = max_j (F_j(x) - s_j) / span_j`` (``span``: nadir - utopia), whose
+value is 0 at the point and negative at designs that dominate it. It is managed as a trust region
+(Alexandrov, Dennis, Lewis & Torczon, Struct. Optim. 15, 1998): the centre is the best simulated
+design (at first the point itself), the surfaces, refitted on every simulation and corrected by their
+error at the simulated centre, are minimised in a box of half-width ``radius`` (unit cube) around it,
+the candidate is simulated and accepted when its simulated ``t`` is lower; ``rho`` (simulated over
+predicted decrease) resizes the box as in :mod:`workflows.search.trust_region`. A point is done
+(``converged``) when a candidate's RSM error is within the threshold and its simulated ``t`` is no
+worse than the centre's by more than the threshold: that candidate replaces the point. When the
+surfaces' minimum is the centre itself (within 1e-6 in the unit cube: the refitted surfaces, which
+hold the centre's simulation, say no design nearby beats it), simulating it would validate nothing;
+a probe is simulated instead, a design drawn (seeded by the point's index and the sweep) within half
+the radius of the centre: when the surfaces predict it within the threshold, they are right around
+the centre and the centre is the point, validated (``converged``, its error the probe's); a probe
+that beats the centre becomes the centre. All points
+advance together in sweeps (one refit and one batch of simulations per sweep), at most ``sweeps``."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.optimize import minimize
+
+from workflows.search.sqp import BatchedDifferences
+
+
+@dataclass(frozen=True)
+class PointHooks:
+    """``simulate(X)``: simulated outputs (or None) per row; ``refit()``: surfaces refitted on every
+    simulation; ``predict(surfaces, X)``: every output, ``{name: array}``; ``error(pred, sim,
+    surfaces)``: the refinement criterion (percent); ``to_unit``/``from_unit``: (n, d) arrays."""
+
+    simulate: Callable[[np.ndarray], list[dict[str, float] | None]]
+    refit: Callable[[], Any]
+    predict: Callable[[Any, np.ndarray], dict[str, np.ndarray]]
+    error: Callable[[dict, dict, Any], float]
+    to_unit: Callable[[np.ndarray], np.ndarray]
+    from_unit: Callable[[np.ndarray], np.ndarray]
+    log: Callable[[str], None] = lambda message: None
+
+
+@dataclass
+class PointRefinement:
+    """One point's trust region: ``index`` in the front; the final ``x``, ``predicted`` and
+    ``simulated`` outputs and ``error_pct`` (of the converged candidate, else of the centre);
+    ``converged``; ``steps``: per sweep (radius, simulated t, accepted, error)."""
+
+    index: int
+    x: np.ndarray
+    predicted: dict[str, float]
+    simulated: dict[str, float]
+    error_pct: float
+    reference: np.ndarray
+    radius: float = 0.1
+    t: float = 0.0
+    converged: bool = False
+    active: bool = True
+    steps: list[dict[str, Any]] = field(default_factory=list)
+
+
+def _t(F: np.ndarray, s: np.ndarray, span: np.ndarray) -> np.ndarray:
+    return np.max((np.atleast_2d(F) - s) / span, axis=1)
+
+
+def _local_min(fun, u0: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Minimise the max-type ``fun`` (rows of objectives already scaled) in the box by SLSQP on the
+    epigraph ``min t s.t. t >= fun_j(u)`` from ``u0`` (capped at 100 iterations)."""
+    diff = BatchedDifferences(fun)
+    z0 = np.append(u0, float(np.max(fun(u0[None])[0])))
+    cons = {"type": "ineq", "fun": lambda z: z[-1] - diff.value(z[:-1]),
+            "jac": lambda z: np.column_stack([-diff.jac(z[:-1]), np.ones(len(diff.value(z[:-1])))])}
+    bounds = [*zip(lo, hi, strict=True), (None, None)]
+    res = minimize(lambda z: z[-1], z0, jac=lambda z: np.eye(len(z))[-1], method="SLSQP", bounds=bounds,
+                   constraints=[cons], options={"maxiter": 100, "ftol": 1e-10})
+    u = np.clip(res.x[:-1], lo, hi)
+    return u if np.max(fun(u[None])[0]) <= np.max(fun(u0[None])[0]) else u0
+
+
+def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], signs: np.ndarray,
+                  span: np.ndarray, hooks: PointHooks, *, threshold_pct: float, sweeps: int) -> int:
+    """Run the sweeps (module docstring) on ``points`` (updated in place); returns the simulations."""
+    names = list(objectives)
+
+    def objs(values) -> np.ndarray:
+        return np.array([values[n] for n in names], dtype=float) * signs
+
+    used = 0
+    for sweep in range(sweeps):
+        active = [p for p in points if p.active]
+        if not active:
+            break
+        surfaces = hooks.refit()
+        cands, predicted_gain, probes = [], [], []
+        for p in active:
+            uc = hooks.to_unit(p.x[None])[0]
+            lo, hi = np.clip(uc - p.radius, 0, 1), np.clip(uc + p.radius, 0, 1)
+            bias = objs({n: v[0] for n, v in hooks.predict(surfaces, p.x[None]).items()}) - objs(p.simulated)
+
+            def fun(U, bias=bias, ref=p.reference, surfaces=surfaces):
+                pred = hooks.predict(surfaces, hooks.from_unit(U))
+                F = np.column_stack([pred[n] for n in names]) * signs - bias
+                return (F - ref) / span
+
+            u = _local_min(fun, uc, lo, hi)
+            probe = bool(np.max(np.abs(u - uc)) < 1e-6)
+            if probe:
+                rng = np.random.default_rng(1000 * sweep + p.index)
+                u = np.clip(uc + rng.uniform(-0.5 * p.radius, 0.5 * p.radius, uc.size), 0, 1)
+            probes.append(probe)
+            cands.append(hooks.from_unit(u[None])[0])
+            predicted_gain.append(p.t - float(np.max(fun(u[None])[0])))
+        sims = hooks.simulate(np.array(cands))
+        used += len(cands)
+        for p, x, gain, sim, probe in zip(active, cands, predicted_gain, sims, probes, strict=True):
+            pred = {n: float(v[0]) for n, v in hooks.predict(surfaces, x[None]).items()}
+            t = float(_t(objs(sim), p.reference, span)[0]) if sim else float("inf")
+            err = hooks.error(pred, sim, surfaces) if sim else float("inf")
+            actual = p.t - t
+            ratio = actual / gain if gain > 0 and np.isfinite(actual) else (np.inf if actual > 0 else -np.inf)
+            accepted = bool(actual > 0)
+            p.steps.append({"sweep": sweep, "radius": p.radius, "t": t if np.isfinite(t) else None,
+                            "accepted": accepted, "error_pct": err if np.isfinite(err) else None,
+                            "probe": probe})
+            if probe and not accepted:
+                if err <= threshold_pct:
+                    p.error_pct, p.converged, p.active = err, True, False
+                continue
+            agree = np.isfinite(t) and t <= p.t + threshold_pct / 100.0
+            if accepted or (agree and err <= threshold_pct):
+                p.x, p.predicted, p.simulated, p.error_pct, p.t = x, pred, sim, err, min(t, p.t)
+            if agree and err <= threshold_pct:
+                p.converged, p.active = True, False
+                continue
+            p.radius = p.radius * 0.5 if ratio < 0.25 else p.radius
+            if p.radius < 1e-3:
+                p.active = False
+        hooks.log(f"point refinement sweep {sweep}: {len(cands)} simulated, "
+                  f"{sum(p.converged for p in points)} of {len(points)} points within the threshold")
+    return used

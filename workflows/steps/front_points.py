@@ -1,0 +1,79 @@
+"""The pareto step's per-point trust regions (:mod:`workflows.search.front_points_refine`) wired to
+the campaign: the reported front's simulated points whose RSM error is above the threshold are
+refined, and a point that moved takes its refined design, predictions and objectives. ``o``: the
+pareto step's options (:class:`workflows.steps.pareto.ParetoOptions`)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from workflows.search.front_points_refine import PointHooks, PointRefinement, refine_points
+from workflows.search.front_refine import front_errors
+from workflows.search.verification import refinement_error_pct, rsm_errors_pct
+from workflows.steps.base import StepContext
+from workflows.steps.records import simulated_outputs
+from workflows.steps.refit import krg_nuggets, refit_with_step
+
+
+def _hooks(ctx: StepContext, step: str, o, surfaces) -> PointHooks:
+    r = o.refine
+
+    def error(pred, sim, s) -> float:
+        pred = {n: v for n, v in pred.items() if r.outputs is None or n in r.outputs}
+        return refinement_error_pct({"predicted": pred, "simulated": sim,
+                                     "rsm_error_pct": rsm_errors_pct(pred, sim)}, s)
+
+    return PointHooks(
+        simulate=lambda X: [simulated_outputs(rec) for rec in ctx.evaluate(X, step=step)],
+        refit=lambda: refit_with_step(ctx, surfaces, o.search.surrogate, step,
+                                      min_nugget=krg_nuggets(surfaces, r.nugget)),
+        predict=lambda s, X: s.predict(np.asarray(X, float)),
+        error=error, to_unit=ctx.space.to_unit, from_unit=ctx.space.from_unit,
+        log=lambda message: ctx.log(f"{step}: {message}"))
+
+
+def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[str, Any]) -> dict[str, Any]:
+    """``saved`` (the refined front) with its points above the threshold refined; adds
+    ``point_refinement`` (per point: index, converged, moved, error before and after, its steps) and
+    ``point_simulations``."""
+    r = o.refine
+    chosen = list(saved.get("verified", []))
+    records = ctx.evaluate(np.asarray(saved["X"])[chosen], step=step) if chosen else []
+    sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
+    span = np.abs(np.asarray(saved["nadir"]) - np.asarray(saved["utopia"]))
+    span = np.where(span > 0, span, 1.0)
+    points = []
+    for i, rec in zip(chosen, records, strict=True):
+        sim = simulated_outputs(rec)
+        if not sim:
+            continue
+        err = front_errors(saved, [i], [sim], [rec.status], saved["surfaces"], r.outputs)[0]
+        if err > r.max_error_pct:
+            pred = {n: float(v[i]) for n, v in saved["predicted"].items()}
+            ref = np.array([sim[n] for n in o.objectives]) * sign
+            points.append(PointRefinement(i, np.asarray(saved["X"][i], float), pred, sim, err, ref))
+    if not points:
+        return {**saved, "point_refinement": [], "point_simulations": 0}
+    before = {p.index: p.error_pct for p in points}
+    start = {p.index: p.x.copy() for p in points}
+    used = refine_points(points, o.objectives, sign, span, _hooks(ctx, step, o, surfaces),
+                         threshold_pct=r.max_error_pct, sweeps=r.point_sweeps)
+    X = np.array(saved["X"], dtype=float)
+    F = np.array(saved["F"], dtype=float)
+    predicted = {n: list(v) for n, v in saved["predicted"].items()}
+    report = []
+    for p in points:
+        moved = not np.array_equal(p.x, start[p.index])
+        if moved:
+            X[p.index] = p.x
+            F[p.index] = [p.predicted[n] for n in o.objectives]
+            for n in predicted:
+                predicted[n][p.index] = p.predicted[n]
+        report.append({"index": p.index, "converged": p.converged, "moved": moved,
+                       "error_before_pct": before[p.index],
+                       "error_after_pct": p.error_pct if np.isfinite(p.error_pct) else None,
+                       "steps": p.steps})
+    return {**saved, "X": X, "F": F, "predicted": predicted, "point_refinement": report,
+            "point_simulations": used}

@@ -1,0 +1,95 @@
+"""A front against the earlier ``optimise`` steps of its objectives: their verified designs as anchor
+starts, the optima a simulated front point beats (local optima), and whether the kept simulated
+points reach the optima (the front runs from one optimum to the other). ``o``: the pareto step's
+options (:class:`workflows.steps.pareto.ParetoOptions`)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from workflows.steps.base import StepContext
+
+
+def _optimum_entries(ctx: StepContext, o, objective: str, sense: str):
+    """(step name, summary entry, options) of earlier ``optimise`` steps of ``objective`` with the
+    front's sense and constraints that have a simulated optimum."""
+    for spec in ctx.study.pipeline:
+        entry = ctx.summary.get(spec.name)
+        if (spec.kind == "optimise" and entry is not None and entry.get("simulated")
+                and spec.options.objective == objective and spec.options.sense == sense
+                and spec.options.search.constraints == o.search.constraints):
+            yield spec.name, entry, spec.options
+
+
+def ends_vs_optima(ctx: StepContext, o, points) -> list[dict[str, Any]]:
+    """Whether the kept simulated points run from one optimum to the other: per front objective with
+    an earlier optimise step, the best kept simulated value, the optimum's simulated value and the
+    gap in percent of the optimum (``reached``: within that step's refinement threshold, or 0.5 %)."""
+    out = []
+    kept = [p for p in points if p.get("excluded") is None and p.get("simulated")]
+    for objective, sense in zip(o.objectives, o.senses, strict=True):
+        sign = -1.0 if sense == "maximise" else 1.0
+        for name, entry, opts in _optimum_entries(ctx, o, objective, sense):
+            optimum = float(entry["simulated"][objective])
+            best = min((p["simulated"][objective] for p in kept), key=lambda v: sign * v, default=None)
+            gap = None if best is None or not optimum else 100.0 * sign * (best - optimum) / abs(optimum)
+            threshold = opts.refine.max_error_pct if opts.refine is not None else 0.5
+            out.append({"objective": objective, "optimum_step": name, "optimum_value": optimum,
+                        "best_kept_value": best, "gap_pct": gap,
+                        "reached": gap is not None and gap <= threshold})
+            break
+    return out
+
+
+def better_than_optima(ctx: StepContext, o, points) -> list[dict[str, Any]]:
+    """Earlier ``optimise`` steps of one of the front's objectives (same sense and constraints) whose
+    simulated optimum a simulated front point beats: the search found a local optimum, and the user
+    should know that the front holds a better design for that objective."""
+    notes = []
+    for objective, sense in zip(o.objectives, o.senses, strict=True):
+        sign = -1.0 if sense == "maximise" else 1.0
+        sims = [(p["index"], p["simulated"][objective]) for p in points
+                if p.get("simulated") and objective in p["simulated"]]
+        if not sims:
+            continue
+        index, value = min(sims, key=lambda item: sign * item[1])
+        for spec in ctx.study.pipeline:
+            entry = ctx.summary.get(spec.name)
+            if (spec.kind != "optimise" or entry is None or not entry.get("simulated")
+                    or spec.options.objective != objective or spec.options.sense != sense
+                    or spec.options.search.constraints != o.search.constraints):
+                continue
+            optimum = float(entry["simulated"][objective])
+            # a refined optimum is only as exact as its threshold: differences within it are not news
+            refine = spec.options.refine
+            margin = abs(optimum) * (refine.max_error_pct / 100.0 if refine is not None else 0.0)
+            if sign * value < sign * optimum - margin:
+                notes.append({"optimum_step": spec.name, "objective": objective, "optimum_value": optimum,
+                              "point": index, "front_value": float(value),
+                              "better_pct": 100.0 * abs(value - optimum) / abs(optimum) if optimum else None})
+    return notes
+
+
+def anchor_starts(ctx: StepContext, o) -> dict[str, dict[str, float]] | None:
+    """The verified designs of earlier ``optimise`` steps that searched each objective (same sense and
+    constraints; on any surrogate, as the anchors are polished on this step's surfaces), by step name
+    in objective order, to start the NBI anchor polish instead of new hybrid searches; None unless
+    every objective has one."""
+    found: dict[str, dict[str, float]] = {}
+    for objective, sense in zip(o.objectives, o.senses, strict=True):
+        for spec in ctx.study.pipeline:
+            opts = spec.options
+            entry = ctx.summary.get(spec.name)
+            if (
+                spec.kind == "optimise"
+                and entry is not None
+                and opts.objective == objective
+                and opts.sense == sense
+                and opts.search.constraints == o.search.constraints
+                and entry.get("simulated")
+            ):
+                found[spec.name] = entry["design"]
+                break
+        else:
+            return None
+    return found

@@ -9,7 +9,9 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 ``optimise`` steps of the same objectives instead of new hybrid searches.
 
 ``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
-all, outputs: [...], nugget: 1e-5}``: the infill loop of docs/search.md on the front. Each round
+all, outputs: [...], nugget: 1e-5, point_sweeps: 0}``: the infill loop of docs/search.md on the front
+(:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
+threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`). Each round
 simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every point of the
 front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated value is 0, in
 percent of the output's range over the training data) over those points and the ``outputs`` (default:

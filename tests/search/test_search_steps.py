@@ -105,8 +105,13 @@ def test_optimum_is_verified_by_simulation(zdt_run):
 def test_maximise_sense(zdt_run):
     o = zdt_run[2]["steps"]["f1_max"]
     assert o["sense"] == "maximise" and o["status"] == "ok"
-    assert o["simulated"]["f1"] == pytest.approx(1.0, abs=1e-3)  # f1 = x1 <= 1 (SLSQP tolerance 1e-4)
-    assert o["search"]["predicted_objective"] == pytest.approx(o["predicted"]["f1"], abs=1e-9)
+    before = o["polish"]["before"]
+    assert before["simulated"]["f1"] == pytest.approx(1.0, abs=1e-3)  # f1 = x1 <= 1 (SLSQP tol 1e-4)
+    assert o["search"]["predicted_objective"] == pytest.approx(before["predicted"]["f1"], abs=1e-9)
+    # the lexicographic optimum (tie-break f2) may give up the tolerance of f1, downwards (maximised)
+    limit = o["polish"]["objective_limit"]
+    assert limit == pytest.approx(before["simulated"]["f1"] - o["polish"]["tolerance"], rel=1e-12)
+    assert limit - 1e-12 <= o["simulated"]["f1"] <= 1.0 + 1e-12
 
 
 def test_front_points_lie_on_the_true_front(zdt_run):

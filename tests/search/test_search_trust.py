@@ -59,8 +59,12 @@ def test_screen_drops_points_dominated_by_a_simulation():
     reasons, flags = screen_front(F, [True, True, False, True], [False] * 4, S, ["abc"],
                                   [0.1, 2.0, None, 0.2], 1.0)
     assert reasons[0] is None and reasons[3] is None and flags[0] is None
-    # simulated with an RSM error above the threshold: excluded and flagged
-    assert "RSM error 2 % above the threshold 1 %" in reasons[1] and "RSM error" in flags[1]
+    assert reasons[1] is None and "RSM error" in flags[1]   # simulated: kept, flagged
+    # unless asked to exclude simulated points above an RSM error
+    reasons, flags = screen_front(F, [True, True, False, True], [False] * 4, S, ["abc"],
+                                  [0.1, 2.0, None, 0.2], 1.0, exclude_above_pct=1.5)
+    assert "RSM error 2 % is above 1.5 %" in reasons[1] and "RSM error" in flags[1]
+    assert reasons[0] is None and reasons[3] is None
     assert "dominated by the simulated design abc" in reasons[2]
     # a point not simulated when the refinement did not converge is not trusted
     reasons, _ = screen_front(F[:1], [False], [False], S, ["abc"], [None], 1.0, trust_predictions=False)
@@ -135,13 +139,14 @@ pipeline:
   - {name: doe, step: doe, samples: 30, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 9, verify: 9,
-     refine: {budget: 9, point_sweeps: SWEEPS}}
+     refine: {budget: 9, point_sweeps: SWEEPS, exclude_above_pct: 0.5}}
 """
 
 
 def test_points_above_the_threshold_are_refined_or_excluded(tmp_path):
     """ZDT1 (front f2 = 1 - sqrt(f1) at x2 = x3 = 0): with a refinement budget too small to converge,
-    points whose RSM error stays above the threshold are excluded; with per-point trust regions
+    points whose RSM error stays above the threshold are excluded (``exclude_above_pct``); with
+    per-point trust regions
     (``point_sweeps``) each is validated or moved, and every kept point has an RSM error within the
     threshold and lies on the true front."""
     kept = {}

@@ -26,7 +26,8 @@ class FrontRefinement:
     """Options of the loop; ``per_round`` None: every point of the front (``all``); ``outputs``
     None: every fitted output; ``point_sweeps``: sweeps of the per-point trust regions on the
     reported front's points above the threshold (:mod:`workflows.search.front_points_refine`; 0:
-    none)."""
+    none); ``exclude_above_pct``: simulated points whose RSM error is still above it are excluded
+    from the front (None: kept, flagged)."""
 
     max_error_pct: float = 0.5
     budget: int = 60
@@ -34,6 +35,7 @@ class FrontRefinement:
     outputs: tuple[str, ...] | None = None
     nugget: float = 1e-5
     point_sweeps: int = 0
+    exclude_above_pct: float | None = None
 
 
 @dataclass(frozen=True)

@@ -1,10 +1,11 @@
 """Which points of a front a designer can trust: a point is dropped when a simulated design of the
 step dominates it (simulated values where the point was simulated, else its RSM prediction), when its
 simulation failed, when it was not simulated and the refinement did not reach its threshold (its
-prediction is not trusted), or when it was simulated with an RSM error above the threshold: its values
-are simulations, but its NBI subproblem was solved on surfaces that are wrong there, so it is not
-known to be the subproblem's solution (a better design may lie beside it; such a point is also
-flagged). The Pareto model and the selections use the kept points."""
+prediction is not trusted), or, when asked (``exclude_above_pct``), when it was simulated with an RSM
+error above that limit: its values are simulations, but its NBI subproblem was solved on surfaces
+that are wrong there, so it is not known to be the subproblem's solution (a better design may lie
+beside it). A simulated point above the refinement threshold is flagged. The Pareto model and the
+selections use the kept points."""
 
 from __future__ import annotations
 
@@ -27,13 +28,14 @@ def dominated_by(F: np.ndarray, others: np.ndarray, tol: np.ndarray) -> int | No
 def screen_front(F: np.ndarray, simulated: Sequence[bool], failed: Sequence[bool], F_sim_all: np.ndarray,
                  labels: Sequence[str], errors_pct: Sequence[float | None] | None = None,
                  threshold_pct: float | None = None, trust_predictions: bool = True,
-                 rel_tol: float = 1e-9) -> tuple[list[str | None], list[str | None]]:
+                 rel_tol: float = 1e-9, exclude_above_pct: float | None = None,
+                 ) -> tuple[list[str | None], list[str | None]]:
     """Per point of ``F`` (minimised objectives: simulated where ``simulated``, else predicted), the
     reason it is excluded (or None) and a flag (or None). ``F_sim_all``: every simulated design of the
     step (``labels`` name them); ``errors_pct``: the refinement criterion per point (None where not
-    simulated). A simulated point whose RSM error is above ``threshold_pct`` is excluded and flagged;
-    a point that was not simulated is excluded unless ``trust_predictions`` (the refinement converged,
-    or there was none)."""
+    simulated). A simulated point whose RSM error is above ``threshold_pct`` is flagged, and excluded
+    when it is above ``exclude_above_pct``; a point that was not simulated is excluded unless
+    ``trust_predictions`` (the refinement converged, or there was none)."""
     F = np.atleast_2d(np.asarray(F, dtype=float))
     S = np.atleast_2d(np.asarray(F_sim_all, dtype=float)) if len(F_sim_all) else np.empty((0, F.shape[1]))
     both = np.vstack([F, S]) if len(S) else F
@@ -53,8 +55,9 @@ def screen_front(F: np.ndarray, simulated: Sequence[bool], failed: Sequence[bool
             reasons.append(f"{what} objectives dominated by the simulated design {labels[j]}")
         elif not simulated[i] and not trust_predictions:
             reasons.append("not simulated, and the refinement did not reach its threshold")
-        elif flags[-1] is not None:
-            reasons.append(f"simulated, but its {flags[-1]}: not known to solve its subproblem")
+        elif exclude_above_pct is not None and e is not None and e > exclude_above_pct:
+            reasons.append(f"simulated, but its RSM error {e:.3g} % is above {exclude_above_pct:g} %: not "
+                           "known to solve its subproblem")
         else:
             reasons.append(None)
     return reasons, flags

@@ -9,9 +9,11 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 ``optimise`` steps of the same objectives instead of new hybrid searches.
 
 ``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
-all, outputs: [...], nugget: 1e-5, point_sweeps: 0}``: the infill loop of docs/search.md on the front
+all, outputs: [...], nugget: 1e-5, point_sweeps: 0, exclude_above_pct: null}``: the infill loop of
+docs/search.md on the front
 (:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
-threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`). Each round
+threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`); ``exclude_above_pct``:
+simulated points still above that RSM error are excluded (default: kept and flagged). Each round
 simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every point of the
 front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated value is 0, in
 percent of the output's range over the training data) over those points and the ``outputs`` (default:
@@ -242,8 +244,9 @@ class ParetoStep(Step):
                 if q["converged"] and simulated[q["index"]]:
                     errors[q["index"]] = q["error_after_pct"]
                     points[q["index"]]["point_refinement_error_pct"] = q["error_after_pct"]
+        exclude = o.refine.exclude_above_pct if o.refine is not None else None
         reasons, flags = screen_front(F, simulated, failed, S, [r.key[:12] for r in recs], errors, threshold,
-                                      trusted)
+                                      trusted, exclude_above_pct=exclude)
         for p, why, flag in zip(points, reasons, flags, strict=True):
             p["excluded"] = why
             p["flag"] = flag
@@ -329,6 +332,7 @@ def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[st
         "stalled": saved.get("stalled", False),
         "reported_round": saved.get("reported_round"),
         "point_sweeps": r.point_sweeps,
+        "exclude_above_pct": r.exclude_above_pct,
         "point_refinement": saved.get("point_refinement"),
         "point_simulations": saved.get("point_simulations"),
     }

@@ -13,7 +13,8 @@ from workflows.search.nsga2 import NSGA2Settings
 from workflows.steps.base import OptionContext
 
 _NSGA2_KEYS = ("population", "generations", "seed")
-_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget", "point_sweeps")
+_REFINE_KEYS = ("max_error_pct", "budget", "per_round", "outputs", "nugget", "point_sweeps",
+                "exclude_above_pct")
 
 
 def parse_nsga2(raw: Any, where: OptionContext) -> NSGA2Settings:
@@ -74,4 +75,8 @@ def parse_front_refinement(raw: Any, where: OptionContext, verify: int) -> Front
     if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 50:
         raise InputError(where.file, f"{key}.point_sweeps", "an integer in [0, 50]", got=v)
     values["point_sweeps"] = v
+    v = raw.get("exclude_above_pct")
+    if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0):
+        raise InputError(where.file, f"{key}.exclude_above_pct", "a positive percentage or null", got=v)
+    values["exclude_above_pct"] = None if v is None else float(v)
     return FrontRefinement(**values)

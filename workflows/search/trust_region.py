@@ -30,13 +30,17 @@ import numpy as np
 class TrustRegionSettings:
     """``max_error_pct``: the RSM error threshold; ``budget``: simulations after the first candidate;
     ``infill``/``radius``: random designs simulated per round within ``radius`` of the centre;
-    ``trust_radius``: the first box half-width (unit cube)."""
+    ``trust_radius``: the first box half-width (unit cube); ``interior``: converged only when the
+    candidate is inside the box (its step below 0.9 of the radius): a candidate on the box's edge
+    was stopped by the box, not by the optimum (the lexicographic stage, whose optimum may lie far
+    along a valley of the objective)."""
 
     max_error_pct: float = 0.5
     budget: int = 20
     infill: int = 4
     radius: float = 0.05
     trust_radius: float = 0.2
+    interior: bool = False
 
 
 @dataclass(frozen=True)
@@ -127,7 +131,8 @@ def trust_region(iterations: MutableSequence[dict], hooks: TrustRegionHooks, set
         elif ratio > 0.75 and step >= 0.9 * radius:
             radius = min(2.0 * radius, 0.5)
         iterations.append(it)
-        converged = agrees(it, c) and it["refinement_error_pct"] <= s.max_error_pct
+        inside = not s.interior or step < 0.9 * it["trust_region"]["radius"]
+        converged = agrees(it, c) and it["refinement_error_pct"] <= s.max_error_pct and inside
         if accepted:
             c, centre = it, len(iterations) - 1
         if converged:

@@ -82,7 +82,7 @@ class OptimiseStep(Step):
     lexicographic optimum (tie-break), verified too."""
 
     kind = "optimise"
-    version = "5"
+    version = "6"
     upstream = ("search.surrogate",)
     artifact_shape = {"iterations": list, "search": dict, "history": dict}
 
@@ -234,9 +234,9 @@ class OptimiseStep(Step):
             log=lambda message: ctx.log(f"{self.name}: {message}"),
         )
 
-    def _settings(self, budget: int) -> TrustRegionSettings:
+    def _settings(self, budget: int, interior: bool = False) -> TrustRegionSettings:
         r = self.options.refine
-        return TrustRegionSettings(r.max_error_pct, budget, r.infill, r.radius, r.trust_radius)
+        return TrustRegionSettings(r.max_error_pct, budget, r.infill, r.radius, r.trust_radius, interior)
 
     def _refine_trust_region(self, ctx: StepContext, surfaces, res, iterations):
         """The objective's trust region (:func:`workflows.search.trust_region.trust_region`): the centre
@@ -308,7 +308,8 @@ class OptimiseStep(Step):
         hooks = self._hooks(
             ctx, surfaces, lambda s, box, _offset, c: goal.search(s, box, c, space.as_vector(c["design"])),
             goal.merit, goal.predicted_merit, lambda c: goal.agree_tol(c, o.refine.max_error_pct))
-        res = trust_region(its, hooks, self._settings(o.refine.polish_budget), centre=0, accept_first=False)
+        res = trust_region(its, hooks, self._settings(o.refine.polish_budget, interior=True), centre=0,
+                           accept_first=False)
         out.update(optimum=res.optimum, used=res.used, converged=res.converged)
         return out
 

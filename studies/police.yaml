@@ -91,8 +91,7 @@ pipeline:
   # for the others: with KPLS fuel NBI's SLSQP stalls on the rough mean, and front simulations held out
   # were predicted better by RBF than by KPLS, docs/search.md), an NBI Pareto front fuel / EPNL on them,
   # refined: every front point simulated per round (verify: 21) and the surfaces refitted until
-  # the RSM errors are <= 0.5 % or 60 more simulations are spent, then a trust region per point still
-  # above it (point_sweeps; points still above it excluded, docs/search.md), its interpolated model and the design
+  # the RSM errors are <= 0.5 % or 60 more simulations are spent, its interpolated model and the design
   # picked at the accepted fuel increase, then the report.
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
@@ -100,7 +99,7 @@ pipeline:
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, tie_break: [fuel_kg, epnl_db], refine: true}
   - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, tie_break: [fuel_kg], refine: {budget: 60}}
   - {name: rsm_front, step: surrogate, data: [doe, fuel_opt, nox_opt, epnl_opt], method: rbf, per_output: {epnl_db: kriging}, hyperparameters_from: rsm}
-  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60, point_sweeps: 5, exclude_above_pct: 0.5}}
+  - {name: front, step: pareto, surrogate: rsm_front, objectives: [fuel_kg, epnl_db], points: 21, verify: 21, anchors_from_optima: false, refine: {budget: 60}}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, accept_fuel_increase_pct: 3}
   - {name: report, step: report, contour: {output: fuel_kg, x: cruise1_speed_kt, y: loiter_speed_kt}}   # Fig. 7.4-style fuel surface

@@ -62,19 +62,6 @@ class PolishedDesign:
 
 
 @dataclass(frozen=True)
-class Polish:
-    """The lexicographic tie-break polish of the optimum (:mod:`workflows.search.tie_break`): the
-    tie-break outputs, the objective's tolerance and the tightest one reached, the designs before and
-    after it."""
-
-    tie_break: list[str]
-    tolerance: float
-    tolerance_reached: float | None
-    before: PolishedDesign
-    after: PolishedDesign
-
-
-@dataclass(frozen=True)
 class TrustRegionStart:
     """Where the trust region started: ``search`` (the first verified optimum) or ``training data``
     (its best design, with its simulated objective)."""
@@ -99,6 +86,41 @@ class TrustRegionStep:
     radius: float | None
     ratio: float | None
     accepted: bool
+
+
+@dataclass(frozen=True)
+class PolishIteration:
+    """One simulated design of the lexicographic polish's own trust region: variables, simulated
+    outputs (None: failed), its refinement criterion (percent) and its trust region."""
+
+    design: dict[str, float]
+    simulated: dict[str, float] | None
+    criterion_pct: float | None
+    trust_region: TrustRegionStep | None
+
+
+@dataclass(frozen=True)
+class Polish:
+    """The lexicographic optimum (:mod:`workflows.search.lexicographic_trust`): the tie-break outputs
+    minimised with the objective held within ``tolerance`` (objective units) of its simulated optimum,
+    where the tolerance came from (``tolerance_source``: ``loo``, the objective surface's leave-one-out
+    RMS error ``objective_loo_rms``; ``range``; ``tie_tol`` / ``tie_tol_pct`` as given), the simulated
+    limit it set on the objective, ``tolerance_reached`` (simulated objective after minus before),
+    whether the design moved, the simulations the polish added, whether its trust region converged
+    (None: not refined), the designs before (the objective's optimum) and after, and every iteration."""
+
+    tie_break: list[str]
+    tolerance: float
+    tolerance_reached: float | None
+    before: PolishedDesign
+    after: PolishedDesign
+    tolerance_source: str | None = omitted_if_none()
+    objective_loo_rms: float | None = omitted_if_none()
+    objective_limit: float | None = omitted_if_none()
+    moved: bool | None = omitted_if_none()
+    extra_simulations: int | None = omitted_if_none()
+    converged: bool | None = omitted_if_none()
+    iterations: list[PolishIteration] | None = omitted_if_none()
 
 
 @dataclass(frozen=True)

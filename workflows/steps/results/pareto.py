@@ -45,6 +45,8 @@ class FrontPoint:
     simulated: dict[str, float] | None = omitted_if_none()
     simulated_objectives: dict[str, float] | None = omitted_if_none()
     rsm_error_pct: dict[str, float | None] | None = omitted_if_none()
+    #: the largest RSM error (percent) after the point's own trust region validated it
+    point_refinement_error_pct: float | None = omitted_if_none()
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,47 @@ class BetterThanOptimum:
     point: int
     front_value: float
     better_pct: float | None
+
+
+@dataclass(frozen=True)
+class EndVsOptimum:
+    """Whether the kept simulated points reach an optimum: the front objective, the earlier optimise
+    step and its simulated value, the best kept simulated value, the gap (percent of the optimum) and
+    whether it is within that step's refinement threshold (or 0.5 %)."""
+
+    objective: str
+    optimum_step: str
+    optimum_value: float
+    best_kept_value: float | None
+    gap_pct: float | None
+    reached: bool
+
+
+@dataclass(frozen=True)
+class PointSweep:
+    """One sweep of a front point's own trust region: its radius (unit cube), the simulated position
+    ``t`` on the quasi-normal line (None: failed), whether it was accepted, the largest RSM error there
+    (percent) and whether it was a probe of a stationary point."""
+
+    sweep: int
+    radius: float
+    t: float | None
+    accepted: bool
+    error_pct: float | None
+    probe: bool
+
+
+@dataclass(frozen=True)
+class PointRefinementRecord:
+    """A front point refined by its own trust region: its index, whether it converged and moved, its
+    largest RSM error before and after (percent) and its sweeps."""
+
+    index: int
+    converged: bool
+    moved: bool
+    error_before_pct: float | None
+    error_after_pct: float | None
+    steps: list[PointSweep]
 
 
 @dataclass(frozen=True)
@@ -90,6 +133,10 @@ class FrontRefinementSummary:
     converged: bool
     stalled: bool
     reported_round: int | None
+    point_sweeps: int | None = omitted_if_none()
+    exclude_above_pct: float | None = omitted_if_none()
+    point_refinement: list[PointRefinementRecord] | None = omitted_if_none()
+    point_simulations: int | None = omitted_if_none()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -118,5 +165,6 @@ class ParetoResult(StepSummary):
     kept_points: int
     indicators: FrontIndicators | None
     better_than_optima: list[BetterThanOptimum]
+    ends_vs_optima: list[EndVsOptimum] | None = omitted_if_none()
     artifact_hash: str
     refinement: FrontRefinementSummary | None = omitted_if_none()

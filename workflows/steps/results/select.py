@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
+from workflows.steps.results.codec import omitted_if_none
 from workflows.steps.results.base import RecordRef, StepSummary
 from workflows.steps.results.codec import omitted_if_none
 
@@ -24,12 +25,17 @@ class ModelChoice:
 @dataclass(frozen=True)
 class AcceptedTrade:
     """Whether the simulated selection meets the accepted increase: the objective, its limit and its
-    simulated value (in the objective's units)."""
+    simulated value (in the objective's units); met when at most ``tolerance`` (objective units;
+    ``tolerance_pct`` percent of the limit: the simulation's reproducibility) above the limit;
+    ``excess``: simulated minus limit."""
 
     objective: str
     limit: float
     simulated: float
     met: bool
+    tolerance: float | None = omitted_if_none()
+    tolerance_pct: float | None = omitted_if_none()
+    excess: float | None = omitted_if_none()
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -119,7 +119,7 @@ class Polish:
     objective_limit: float | None = omitted_if_none()
     moved: bool | None = omitted_if_none()
     extra_simulations: int | None = omitted_if_none()
-    converged: bool | None = omitted_if_none()
+    converged: bool | None = None
     iterations: list[PolishIteration] | None = omitted_if_none()
 
 

@@ -86,7 +86,7 @@ uncertain:
     upper: 0.98
 pipeline:
   - {name: doe, step: doe, method: lhs, samples: 600, criterion: maximin, seed: 1}
-  - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}}
+  - {name: rsm, step: surrogate, data: doe, method: rbf, per_output: {fuel_kg: kpls, co2_kg: kpls, nox_kg: kpls, epnl_db: kriging}, kriging: {max_condition: 1.0e+8}}   # conditioned KPLS: gradients that are not round-off (docs/search.md)
   - {name: fuel_opt, step: optimise, surrogate: rsm, objective: fuel_kg, tie_break: [epnl_db], refine: true}
   - {name: nox_opt, step: optimise, surrogate: rsm, objective: nox_kg, tie_break: [fuel_kg, epnl_db], refine: true}
   - {name: epnl_opt, step: optimise, surrogate: rsm, objective: epnl_db, tie_break: [fuel_kg], refine: {budget: 60}}

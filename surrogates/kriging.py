@@ -13,6 +13,22 @@ and SMT stops with "infinite likelihood" (its own advice: increase the nugget). 
 with the nugget raised a thousandfold at a time, up to ``max_nugget`` (Gramacy & Lee, "Cases for the
 nugget in modeling computer experiments", Stat. Comput. 22, 2012); the nugget used per column is the
 learned attribute ``nugget_`` and is reported with the surface.
+
+Conditioning: a fit can also succeed with a correlation matrix so badly conditioned that its
+predictions carry round-off far above the data's own scatter (police fuel with KPLS: correlation
+lengths 2e-4 and 5e-6, condition number ~1e16, Kriging weights ~1e8 that cancel): the surface's own
+predictions then differ by ~0.5 kg between one-point and batch evaluation and its finite-difference
+gradients (the searches difference with a step of 1e-7 of the unit cube, :mod:`workflows.search.sqp`)
+are noise (docs/search.md). Following Ranjan, Haynes & Karsten, "A computationally stable approach to
+Gaussian process interpolation of deterministic computer simulation data", Technometrics 53 (2011),
+with ``max_condition`` set (off by default: the nugget smooths, and on wiggly data such as the
+Ishigami function a bound of 1e8 costs accuracy) the nugget is raised to the value of their Eq. 4 that brings the condition number of the correlation
+matrix to ``max_condition`` (at least tenfold per round, a few rounds: the hyper-parameters are
+searched again at each nugget and move with it; at most ``max_conditioning_nugget``). Round-off of a
+prediction is about ``u * kappa`` of its scale (u = 1.1e-16), so that differences with a step
+h = 1e-7 stay within a few percent when kappa <= 1e8 (the police study's setting: its fuel and NOx
+differences with steps 1e-7 and 1e-2 then agree within 1 %, docs/search.md). A refit that keeps the
+hyper-parameters keeps that nugget.
 """
 
 from __future__ import annotations
@@ -23,6 +39,23 @@ from surrogates.kriging_loo import loo_closed_form
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
 from surrogates.threads import training_threads
+
+
+def _singular_values(model) -> np.ndarray:
+    return np.linalg.svd(np.asarray(model.optimal_par["C"], dtype=float), compute_uv=False)
+
+
+def correlation_condition(model) -> float:
+    """The 2-norm condition number of a trained SMT Kriging model's correlation matrix R (nugget
+    included), from its Cholesky factor C (R = C C^T): cond(C)^2."""
+    sv = _singular_values(model)
+    return float((sv[0] / sv[-1]) ** 2)
+
+
+def largest_correlation_eigenvalue(model) -> float:
+    """The largest eigenvalue of the correlation matrix R = C C^T: the largest singular value of C,
+    squared."""
+    return float(_singular_values(model)[0] ** 2)
 
 
 class KrigingSurface(Surface):
@@ -43,6 +76,8 @@ class KrigingSurface(Surface):
         theta0: list[float] | None = None,
         nugget: float | None = None,
         max_nugget: float = 1e-8,
+        max_condition: float | None = None,
+        max_conditioning_nugget: float = 1e-4,
         n_start: int = 5,
         seed: int = 41,
         lower: np.ndarray | None = None,
@@ -56,6 +91,8 @@ class KrigingSurface(Surface):
         self.theta0 = theta0
         self.nugget = nugget
         self.max_nugget = max_nugget
+        self.max_condition = max_condition
+        self.max_conditioning_nugget = max_conditioning_nugget
         self.n_start = n_start
         self.seed = seed
         self.lower = lower
@@ -121,6 +158,8 @@ class KrigingSurface(Surface):
         params = self.get_params()
         if keep_hyperparameters:
             params.update(hyper_opt="NoOp", theta0=list(self.theta_[0]))
+            if self.max_condition is not None:  # the conditioning nugget is a hyper-parameter too
+                params["nugget"] = float(self.nugget_[0])
         if min_nugget is not None:
             params["nugget"] = max(min_nugget, params.get("nugget") or 0.0)
         return type(self)(**params).fit(X, y)
@@ -141,7 +180,24 @@ class KrigingSurface(Surface):
 
     def _train(self, X_unit: np.ndarray, y: np.ndarray, theta0, hyper_opt: str, nugget: float | None):
         """A trained SMT model and the nugget it needed: ``nugget`` (SMT's default when None), raised
-        a thousandfold per failure up to ``max_nugget`` (see the module docstring)."""
+        a thousandfold per failure up to ``max_nugget``, then a hundredfold while the correlation
+        matrix's condition number exceeds ``max_condition`` (see the module docstring). A stored
+        nugget (``hyper_opt='NoOp'``: a refit or a reload) is used as it is."""
+        model, used = self._train_at(X_unit, y, theta0, hyper_opt, nugget)
+        for _ in range(4):  # the hyper-parameters move with the nugget: a few rounds at most
+            if hyper_opt == "NoOp" or self.max_condition is None:
+                break
+            kappa, lam_max = correlation_condition(model), largest_correlation_eigenvalue(model)
+            if kappa <= self.max_condition or used >= self.max_conditioning_nugget:
+                break
+            # Ranjan et al. (2011), Eq. 4: the nugget that brings cond(R + delta I) to the bound
+            needed = lam_max * (kappa - self.max_condition) / (kappa * (self.max_condition - 1.0))
+            model, used = self._train_at(X_unit, y, theta0, hyper_opt,
+                                         min(max(1.01 * needed, 10.0 * used), self.max_conditioning_nugget))
+        return model, used
+
+    def _train_at(self, X_unit: np.ndarray, y: np.ndarray, theta0, hyper_opt: str, nugget: float | None):
+        """A trained SMT model at ``nugget``, raised a thousandfold per failure up to ``max_nugget``."""
         value = nugget
         while True:
             model = self._model(theta0, hyper_opt, value)

@@ -135,8 +135,9 @@ class SurrogateStep(Step):
     """Fit, validate and store one response surface per output; report the outputs' correlation."""
 
     kind = "surrogate"
-    # 2: Kriging leave-one-out in closed form on every point (was: refits of a subset); affine twins
-    version = "2"
+    # 2: Kriging leave-one-out in closed form on every point (was: refits of a subset); affine twins;
+    # 3: conditioning nugget option (max_condition), kept by refits
+    version = "3"
     upstream = ("hyperparameters_from",)
     artifact_shape = {"surfaces": SurfaceSet, "quality": dict, "correlation": dict,
                       "shared_hyperparameters": dict, "timings": dict}

@@ -63,6 +63,9 @@ class KrigingOptions(Schema):
     hyper_opt: Literal["Cobyla", "TNC", "NoOp"] | None = None
     nugget: real(gt=0.0, lt=1.0) | None = None
     max_nugget: real(gt=0.0, lt=1.0) | None = None
+    #: bound on the correlation matrix's condition number (Ranjan et al. 2011; surrogates.kriging)
+    max_condition: real(gt=1.0) | None = None
+    max_conditioning_nugget: real(gt=0.0, lt=1.0) | None = None
     n_start: integer(ge=1) | None = None
     seed: integer(ge=0) | None = None
     theta0: tuple[real(gt=0.0), ...] | None = None

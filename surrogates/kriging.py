@@ -23,8 +23,9 @@ are noise (docs/search.md). Following Ranjan, Haynes & Karsten, "A computational
 Gaussian process interpolation of deterministic computer simulation data", Technometrics 53 (2011),
 with ``max_condition`` set (off by default: the nugget smooths, and on wiggly data such as the
 Ishigami function a bound of 1e8 costs accuracy) the nugget is raised to the value of their Eq. 4
-that brings the condition number of the correlation matrix to ``max_condition`` (at least tenfold per round, a few rounds: the hyper-parameters are
-searched again at each nugget and move with it; at most ``max_conditioning_nugget``). Round-off of a
+that brings the condition number of the correlation matrix to ``max_condition`` (at least tenfold
+per round, a few rounds: the hyper-parameters are searched again at each nugget and move with it; at
+most ``max_conditioning_nugget``). Round-off of a
 prediction is about ``u * kappa`` of its scale (u = 1.1e-16), so that differences with a step
 h = 1e-7 stay within a few percent when kappa <= 1e8 (the police study's setting: its fuel and NOx
 differences with steps 1e-7 and 1e-2 then agree within 1 %, docs/search.md). A refit that keeps the

@@ -118,13 +118,21 @@ def unreadable(step: StepResult) -> str | None:
     return getattr(step, "problem", None)
 
 
-def optimum_result(data: ReportData, step: StepResult) -> Result | None:
+def _shown_run(data: ReportData, step: StepResult):
+    """(the step's shown evaluation, its result, simulated outputs, predicted outputs), or None when the
+    step has not run, its entry is unreadable or its design was not simulated."""
     run = data.runs.get(step.name)
     if run is None or not step.has_run or unreadable(step):
         return None
     e = _of(step)
-    simulated = {**_floats(_get(e, "simulated")), **run.outputs}
-    predicted = _floats(_get(e, "predicted"))
+    return run, e, {**_floats(_get(e, "simulated")), **run.outputs}, _floats(_get(e, "predicted"))
+
+
+def optimum_result(data: ReportData, step: StepResult) -> Result | None:
+    shown = _shown_run(data, step)
+    if shown is None:
+        return None
+    run, e, simulated, predicted = shown
     errors = _floats(_get(e, "rsm_error_pct")) or relative_error_pct(predicted, simulated)
     return Result(step.name, "optimise", run.design, simulated, predicted, errors, "RSM",
                   objective=_get(e, "objective") or step.options.get("objective"),
@@ -132,12 +140,10 @@ def optimum_result(data: ReportData, step: StepResult) -> Result | None:
 
 
 def selection_result(data: ReportData, step: StepResult) -> Result | None:
-    run = data.runs.get(step.name)
-    if run is None or not step.has_run or unreadable(step):
+    shown = _shown_run(data, step)
+    if shown is None:
         return None
-    e = _of(step)
-    simulated = {**_floats(_get(e, "simulated")), **run.outputs}
-    predicted = _floats(_get(e, "predicted"))
+    run, e, simulated, predicted = shown
     met = _get(e, "accepted_trade_met")
     trade = _get(e, "trade_parameter")
     errors = _floats(_get(e, "pareto_model_error_pct")) or relative_error_pct(predicted, simulated)

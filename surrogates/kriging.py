@@ -14,22 +14,21 @@ with the nugget raised a thousandfold at a time, up to ``max_nugget`` (Gramacy &
 nugget in modeling computer experiments", Stat. Comput. 22, 2012); the nugget used per column is the
 learned attribute ``nugget_`` and is reported with the surface.
 
-Conditioning: a fit can also succeed with a correlation matrix so badly conditioned that its
-predictions carry round-off far above the data's own scatter (police fuel with KPLS: correlation
-lengths 2e-4 and 5e-6, condition number ~1e16, Kriging weights ~1e8 that cancel): the surface's own
-predictions then differ by ~0.5 kg between one-point and batch evaluation and its finite-difference
-gradients (the searches difference with a step of 1e-7 of the unit cube, :mod:`workflows.search.sqp`)
-are noise (docs/search.md). Following Ranjan, Haynes & Karsten, "A computationally stable approach to
-Gaussian process interpolation of deterministic computer simulation data", Technometrics 53 (2011),
-with ``max_condition`` set (off by default: the nugget smooths, and on wiggly data such as the
-Ishigami function a bound of 1e8 costs accuracy) the nugget is raised to the value of their Eq. 4
-that brings the condition number of the correlation matrix to ``max_condition`` (at least tenfold
-per round, a few rounds: the hyper-parameters are searched again at each nugget and move with it; at
-most ``max_conditioning_nugget``). Round-off of a
-prediction is about ``u * kappa`` of its scale (u = 1.1e-16), so that differences with a step
-h = 1e-7 stay within a few percent when kappa <= 1e8 (the police study's setting: its fuel and NOx
-differences with steps 1e-7 and 1e-2 then agree within 1 %, docs/search.md). A refit that keeps the
-hyper-parameters keeps that nugget.
+Conditioning: a fit can also succeed with a correlation matrix so badly conditioned that its predictions
+carry round-off far above the data's own scatter (police fuel with KPLS: correlation lengths 2e-4 and
+5e-6, condition number ~1e16, Kriging weights ~1e8 that cancel): the surface's own predictions then
+differ by ~0.5 kg between one-point and batch evaluation and its finite-difference gradients (the
+searches difference with a step of 1e-7 of the unit cube, :mod:`workflows.search.sqp`) are noise
+(docs/search.md). Following Ranjan, Haynes & Karsten, "A computationally stable approach to Gaussian
+process interpolation of deterministic computer simulation data", Technometrics 53 (2011), with
+``max_condition`` set (off by default: the nugget smooths, and on wiggly data such as the Ishigami
+function a bound of 1e8 costs accuracy) the nugget is raised to their lower bound, the nugget that
+brings the condition number of the correlation matrix to ``max_condition`` (at least tenfold per round,
+a few rounds: the hyper-parameters are searched again at each nugget and move with it; at most
+``max_conditioning_nugget``). Round-off of a prediction is about ``u * kappa`` of its scale (u =
+1.1e-16), so that differences with a step h = 1e-7 stay within a few percent when kappa <= 1e8 (the
+police study's setting: its fuel and NOx differences with steps 1e-7 and 1e-2 then agree within 1 %,
+docs/search.md). A refit that keeps the hyper-parameters keeps that nugget.
 """
 
 from __future__ import annotations
@@ -181,8 +180,9 @@ class KrigingSurface(Surface):
 
     def _train(self, X_unit: np.ndarray, y: np.ndarray, theta0, hyper_opt: str, nugget: float | None):
         """A trained SMT model and the nugget it needed: ``nugget`` (SMT's default when None), raised
-        a thousandfold per failure up to ``max_nugget``, then a hundredfold while the correlation
-        matrix's condition number exceeds ``max_condition`` (see the module docstring). A stored
+        a thousandfold per failure up to ``max_nugget``, then, with ``max_condition``, raised to the
+        bound of Ranjan et al. while the correlation matrix's condition number exceeds it (see the
+        module docstring). A stored
         nugget (``hyper_opt='NoOp'``: a refit or a reload) is used as it is."""
         model, used = self._train_at(X_unit, y, theta0, hyper_opt, nugget)
         for _ in range(4):  # the hyper-parameters move with the nugget: a few rounds at most
@@ -191,7 +191,7 @@ class KrigingSurface(Surface):
             kappa, lam_max = correlation_condition(model), largest_correlation_eigenvalue(model)
             if kappa <= self.max_condition or used >= self.max_conditioning_nugget:
                 break
-            # Ranjan et al. (2011), Eq. 4: the nugget that brings cond(R + delta I) to the bound
+            # Ranjan et al. (2011): delta = lam_max (kappa - a) / (kappa (a - 1)) gives cond(R + delta I) = a
             needed = lam_max * (kappa - self.max_condition) / (kappa * (self.max_condition - 1.0))
             model, used = self._train_at(X_unit, y, theta0, hyper_opt,
                                          min(max(1.01 * needed, 10.0 * used), self.max_conditioning_nugget))

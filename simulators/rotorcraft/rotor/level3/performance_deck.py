@@ -41,9 +41,9 @@ from simulators.rotorcraft.rotor.level1 import rotor_deck as level1_deck
 from .aircraft_rotor import aircraft_rotor
 from .direct_trims import level3_trim_conditions, trim_nodes
 
-DECK_VERSION = "level3-deck-2"   # 2: advance-ratio nodes clustered at low speed
+DECK_VERSION = "level3-deck-3"   # 2: advance-ratio nodes clustered at low speed; 3: climb nodes in descent
 #: nodes of the increment per axis (a subset of the level-1 deck's axis, both ends kept)
-CORRECTION_NODES = {"cw": 3, "mu": 11, "lc": 3, "mtip": 1}
+CORRECTION_NODES = {"cw": 3, "mu": 11, "lc": 6, "mtip": 1}
 DEFAULT_JOBS = 2
 _SOURCES = ("aerofoil_constants.py", "aircraft_rotor.py", "direct_trims.py", "flap_modes.py",
             "force_summation.py", "free_flight_balance.py", "free_flight_inflow.py",
@@ -60,8 +60,9 @@ def level1_view(aircraft: Aircraft) -> Aircraft:
 
 def correction_indices(axes: dict[str, np.ndarray], counts: dict[str, int] | None = None) -> dict:
     """Indices into each level-1 axis of the increment's nodes, ``counts[axis]`` per axis (ends
-    included; 1 node: the axis' middle). Weight, climb and Mach nodes are spread evenly over the axis'
-    index range; advance-ratio nodes by :func:`advance_ratio_nodes` (clustered at low speed)."""
+    included; 1 node: the axis' middle). Weight and Mach nodes are spread evenly over the axis' index
+    range; advance-ratio nodes by :func:`advance_ratio_nodes` (clustered at low speed), climb nodes by
+    :func:`climb_ratio_nodes` (dense in descent and level flight)."""
     counts = CORRECTION_NODES if counts is None else counts
     out = {}
     for name, values in axes.items():
@@ -70,6 +71,8 @@ def correction_indices(axes: dict[str, np.ndarray], counts: dict[str, int] | Non
             out[name] = np.array([values.size // 2])
         elif name == "mu":
             out[name] = advance_ratio_nodes(values, n, hover_inflow_ratio(axes["cw"]))
+        elif name == "lc":
+            out[name] = climb_ratio_nodes(values, n)
         else:
             out[name] = np.unique(np.round(np.linspace(0, values.size - 1, n)).astype(int))
     return out
@@ -101,6 +104,30 @@ def advance_ratio_nodes(mu: np.ndarray, n: int, lambda_h: float) -> np.ndarray:
         candidates = np.arange(lo, hi + 1)
         pick = int(candidates[np.argmin(np.abs(s[candidates] - target))])
         chosen.append(pick)
+    return np.array(chosen)
+
+
+def climb_ratio_nodes(lc: np.ndarray, n: int) -> np.ndarray:
+    """``n`` indices into the level-1 climb-ratio axis ``lc`` (descent at its start): ``n - 1`` nodes
+    evenly spaced from the axis' lowest climb ratio through level flight, a third of the descent range
+    apart, and the axis' top end; each the nearest axis node after the previous one. On the Bo105 axis
+    (-1500..+2000 fpm) and ``n = 6``: -1500, -1000, -500, 0, +500, +2000 fpm. The level-3 increment
+    changes fast in moderate descent, where the two rotors' inflow in the descending wake differ
+    (level 1: the momentum-theory descent branch; docs/rotor-level3.md: with nodes at -1500, +250 and
+    +2000 fpm every deck error above 1.5 % of power was a 350-680 fpm descent), and slowly in climb.
+    Without descent on the axis (``lc[0] >= 0``) the nodes are spread evenly over its index range."""
+    lc = np.asarray(lc, dtype=float)
+    n = min(int(n), lc.size)
+    if n <= 2 or lc[0] >= 0.0:
+        return np.unique(np.round(np.linspace(0, lc.size - 1, n)).astype(int))
+    step = -lc[0] / 3.0
+    targets = np.append(lc[0] + step * np.arange(n - 1), lc[-1])
+    chosen: list[int] = []
+    for k, target in enumerate(targets):
+        lo = chosen[-1] + 1 if chosen else 0
+        hi = lc.size - (n - k)
+        candidates = np.arange(lo, hi + 1)
+        chosen.append(int(candidates[np.argmin(np.abs(lc[candidates] - target))]))
     return np.array(chosen)
 
 

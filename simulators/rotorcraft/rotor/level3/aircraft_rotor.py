@@ -2,7 +2,8 @@
 blade stations on level 1's quadrature (:func:`simulators.rotorcraft.rotor.level1.blade_element.rotor_grid`),
 either the rigid level-1 flap mode (``flap_modes: 0``) or the lowest chapter-3 elastic flap modes of the
 file's ``blade_structure`` (:mod:`simulators.rotorcraft.modal`) with their root moments, optionally
-``lag_modes`` elastic lag modes, quasi-steady level-1 sections or Leishman-Beddoes sections
+``lag_modes`` elastic lag modes (coupled to the flap modes by the Coriolis terms,
+:mod:`.coriolis_coupling`), quasi-steady level-1 sections or Leishman-Beddoes sections
 (``sections: leishman_beddoes`` with the constants of ``aerofoil``), and the uniform momentum inflow
 or the Peters-He wake (``inflow: peters_he``; thesis 4.2.4). With the fuselage interference on, the
 grid carries the panel model's inflow at the stations (the march adds it, :mod:`.free_flight_inflow`).
@@ -20,6 +21,7 @@ from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
 from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid
 
+from .coriolis_coupling import coriolis_coupling
 from .flap_modes import elastic_flap_modes, rigid_flap_mode
 from .hub_force_summation import march_hub_moments
 from .rotor_march import RotorModel, rotor_model
@@ -90,6 +92,25 @@ def _wake(aircraft: Aircraft):
     return peters_he_inflow(opts.peters_he_harmonics, opts.peters_he_max_power)
 
 
+def _coriolis(mr, blade, flap_solution, lag_solution, opts):
+    """The flap-lag Coriolis coupling of the lag modes with the elastic flap modes (from the flap root)
+    or with the rigid flap mode (slope ``1 / sqrt(I_beta)`` outboard of the hinge, the blade's mass)."""
+    if opts.flap_modes:
+        def flap_slope(r_m):
+            return flap_solution.mode_shapes(r_m, derivative=1)[:opts.flap_modes]
+        root = blade.root_radius_m("flap")
+    else:
+        def flap_slope(r_m):
+            return np.full((1, np.size(r_m)), 1.0 / np.sqrt(mr.blade_flap_inertia_kg_m2))
+        root = mr.hinge_offset * mr.radius_m
+
+    def lag_shape(r_m):
+        return lag_solution.mode_shapes(r_m)[:opts.lag_modes]
+
+    return coriolis_coupling(flap_slope, lag_shape, blade.mass_per_length_kg_m, root, mr.radius_m,
+                             mr.omega_rad_s)
+
+
 def aircraft_rotor(aircraft: Aircraft) -> AircraftRotor:
     opts = aircraft.rotor_level3
     mr = aircraft.main_rotor
@@ -109,6 +130,8 @@ def aircraft_rotor(aircraft: Aircraft) -> AircraftRotor:
                                    blade=blade)
     model = rotor_model(mr, modes, grid.r, grid.weight, grid.lifting, _sections(aircraft), lag,
                         _wake(aircraft))
+    if opts.lag_modes:
+        model = dataclasses.replace(model, coriolis=_coriolis(mr, blade, solution, lag_solution, opts))
     if opts.flap_modes and opts.hub_moments == "force_summation":
         model = dataclasses.replace(model, hub_moments=ForceSummationHub(blade, solution, opts.flap_modes,
                                                                          grid.r, mr.root_cutout, mr.n_blades,

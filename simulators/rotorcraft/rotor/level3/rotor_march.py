@@ -112,6 +112,7 @@ class RotorModel:
     lag_modes: FlapModes | None = None
     wake: object = None  # the Peters-He model the free-flight trim couples (None: uniform momentum)
     hub_moments: object = None  # result -> (roll, pitch) N m by force summation (None: root moments)
+    coriolis: object = None  # flap-lag Coriolis coupling (:mod:`.coriolis_coupling`; lag modes only)
 
     @property
     def n_flap(self) -> int:
@@ -161,22 +162,29 @@ class RotorModel:
         k = 0.5 * flow.density_kg_m3 * rot.chord_m * vt * vt
         return k * d_t, k * d_q, slope, new
 
-    def generalised_forces(self, f_z, f_x):
+    def generalised_forces(self, f_z, f_x, q=None, qdot=None):
         """``Q_i = int F_z X_i dr`` (flap) and ``int F_x Y_i dr`` (lag, drag drives the lag aft) per
-        blade (n_blades x n_modes), per unit generalised mass."""
+        blade (n_blades x n_modes), per unit generalised mass; with lag modes and the coordinates ``q``,
+        ``qdot`` given, plus the flap-lag Coriolis forces of :mod:`.coriolis_coupling`."""
         dr = (self.weight * self.rotor.radius_m)[None, :]
         flap = (f_z * dr) @ self.modes.shape_m.T
         if self.lag_modes is None:
             return flap
-        return np.concatenate([flap, (f_x * dr) @ self.lag_modes.shape_m.T], axis=1)
+        lag = (f_x * dr) @ self.lag_modes.shape_m.T
+        if self.coriolis is not None and q is not None:
+            nf = self.n_flap
+            c_flap, c_lag = self.coriolis.generalised_forces(q[:, :nf], qdot[:, :nf], qdot[:, nf:])
+            flap, lag = flap + c_flap, lag + c_lag
+        return np.concatenate([flap, lag], axis=1)
 
 
 def rotor_model(rotor: MainRotor, modes: FlapModes, r, weight, lifting, sections=None,
                 lag_modes: FlapModes | None = None, wake=None) -> RotorModel:
     """The model; ``sections`` defaults to the quasi-steady level-1 section of ``rotor``; ``lag_modes``
-    (optional) adds in-plane modes driven by the element drag (no structural flap-lag coupling, no
-    Coriolis terms: the small-deflection form); ``wake`` (a :class:`.peters_he.PetersHeInflow`,
-    optional) is the inflow of the free-flight trim (:mod:`.free_flight_peters_he`)."""
+    (optional) adds in-plane modes driven by the element drag (no structural flap-lag coupling; the
+    Coriolis coupling is set by :func:`.aircraft_rotor.aircraft_rotor`); ``wake`` (a
+    :class:`.peters_he.PetersHeInflow`, optional) is the inflow of the free-flight trim
+    (:mod:`.free_flight_peters_he`)."""
     sections = QuasiSteadySections(rotor.section) if sections is None else sections
     return RotorModel(rotor, modes, np.asarray(r, float), np.asarray(weight, float),
                       np.asarray(lifting, float), sections, lag_modes, wake)
@@ -240,8 +248,8 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
     else:
         f_z, f_x, slope = state.element_forces
     if not np.any(hist):
-        hist[:] = model.generalised_forces(f_z, f_x)  # start-up: constant forcing history
-    hist[-1] = model.generalised_forces(f_z, f_x)
+        hist[:] = model.generalised_forces(f_z, f_x, q, v)  # start-up: constant forcing history
+    hist[-1] = model.generalised_forces(f_z, f_x, q, v)
     n_total = n_revs * steps_per_rev
     loads = np.zeros((steps_per_rev, 6))
     q_hist = np.zeros((2 * steps_per_rev, nb, model.n_modes))
@@ -255,14 +263,14 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
             lam_start = np.array(lam_state, copy=True)
         q_p, v_p = integ.step(q, v, hist, stencil="explicit")
         fz_p, fx_p, _, _ = model.element_loads(q_p, v_p, psi + dpsi + offsets, controls, flow, lam, sec, dt)
-        window = np.concatenate([hist[1:], model.generalised_forces(fz_p, fx_p)[None]], axis=0)
+        window = np.concatenate([hist[1:], model.generalised_forces(fz_p, fx_p, q_p, v_p)[None]], axis=0)
         q_old = q
         q, v = integ.step(q, v, window, stencil="implicit")
         lam_state = inflow.advance(lam_state, f_z, psi + offsets, dpsi, q_old)
         psi += dpsi
         lam = inflow.at(lam_state, model.r, psi + offsets)
         f_z, f_x, slope, sec = model.element_loads(q, v, psi + offsets, controls, flow, lam, sec, dt)
-        hist = np.concatenate([hist[1:], model.generalised_forces(f_z, f_x)[None]], axis=0)
+        hist = np.concatenate([hist[1:], model.generalised_forces(f_z, f_x, q, v)[None]], axis=0)
         k = n - (n_total - 2 * steps_per_rev)
         if k >= 0:
             q_hist[k] = q

@@ -1,7 +1,8 @@
 """The level-3 side of ``study trim`` (``--rotor level3``, ``--loads``): free-flight trims of the
 time-marched rotor (docs/rotor-level3.md) in the same output dict as level 1's ``PowerModel``, the
-flap harmonics 0-3 and the flap bending moments against azimuth at named stations (modal curvature, needs
-elastic flap modes: ``rotor_level3.flap_modes >= 1`` in the aircraft file)."""
+flap harmonics 0-3 and the flap bending moments against azimuth at named stations (force summation and modal
+curvature, needs elastic flap modes: ``rotor_level3.flap_modes >= 1`` in the aircraft file), with the
+chord bending moments when lag modes run (``rotor_level3.lag_modes >= 1``)."""
 
 from __future__ import annotations
 
@@ -75,19 +76,52 @@ def bending_moments(rotor, solution, stations, aircraft) -> dict:
     mr = aircraft.main_rotor
     moments = march_force_summation(rotor.blade, rotor.modal_solution, n, stations, res, rotor.model.r,
                                     mr.root_cutout, mr.omega_rad_s)
-    return {"psi_deg": [float(p) for p in np.degrees(res.psi)],
-            "stations_r_over_R": [float(s) for s in stations],
-            "flap_moment_N_m": [[float(m) for m in row] for row in moments],
-            "flap_moment_modal_curvature_N_m": [[float(m) for m in row] for row in curvature],
-            "method": f"force summation, {n} elastic flap modes"}
+    out = {"psi_deg": [float(p) for p in np.degrees(res.psi)],
+           "stations_r_over_R": [float(s) for s in stations],
+           "flap_moment_N_m": _rows(moments), "flap_moment_modal_curvature_N_m": _rows(curvature),
+           "method": f"force summation, {n} elastic flap modes",
+           "chord_moment_N_m": None, "chord_moment_modal_curvature_N_m": None,
+           "chord_method": "none: needs rotor_level3.lag_modes >= 1"}
+    if rotor.model.lag_modes is not None:
+        out.update(_chord_moments(rotor, res, stations, aircraft))
+    return out
+
+
+def _rows(moments) -> list[list[float]]:
+    return [[float(m) for m in row] for row in moments]
+
+
+def _chord_moments(rotor, res, stations, aircraft) -> dict:
+    """Chord bending moments of blade 0 (positive bending the blade aft): force summation of drag,
+    lag inertia and centrifugal and flap Coriolis loads, and modal curvature."""
+    from simulators.rotorcraft.rotor.level3.chord_moments import march_chord_moments
+
+    n_flap, n_lag = rotor.model.n_flap, rotor.model.lag_modes.n_modes
+    mr = aircraft.main_rotor
+
+    def flap_slope(r_m):
+        return rotor.modal_solution.mode_shapes(r_m, derivative=1)[:n_flap]
+
+    moments, curvature = march_chord_moments(rotor.blade, rotor.lag_solution, n_lag, flap_slope,
+                                             rotor.blade.root_radius_m("flap"), n_flap, stations, res,
+                                             rotor.model.r, mr.root_cutout, mr.omega_rad_s)
+    return {"chord_moment_N_m": _rows(moments), "chord_moment_modal_curvature_N_m": _rows(curvature),
+            "chord_method": f"force summation, {n_lag} elastic lag modes (+ flap Coriolis loads)"}
 
 
 def write_loads_csv(path: str, loads: dict) -> None:
+    """The moments against azimuth: flap, and chord when lag modes ran, at every station."""
+    stations = loads["stations_r_over_R"]
+    chord = loads.get("chord_moment_N_m")
+    header = ["psi_deg"] + [f"flap_moment_N_m_r{s:g}" for s in stations]
+    if chord is not None:
+        header += [f"chord_moment_N_m_r{s:g}" for s in stations]
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
-        writer.writerow(["psi_deg"] + [f"flap_moment_N_m_r{s:g}" for s in loads["stations_r_over_R"]])
-        for psi, row in zip(loads["psi_deg"], loads["flap_moment_N_m"], strict=True):
-            writer.writerow([f"{psi:.2f}"] + [f"{m:.2f}" for m in row])
+        writer.writerow(header)
+        for k, (psi, row) in enumerate(zip(loads["psi_deg"], loads["flap_moment_N_m"], strict=True)):
+            values = list(row) + (list(chord[k]) if chord is not None else [])
+            writer.writerow([f"{psi:.2f}"] + [f"{m:.2f}" for m in values])
 
 
 def plot_loads(path: str, name: str, loads: dict) -> None:
@@ -96,15 +130,19 @@ def plot_loads(path: str, name: str, loads: dict) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    moments = np.array(loads["flap_moment_N_m"])
-    for j, s in enumerate(loads["stations_r_over_R"]):
-        ax.plot(loads["psi_deg"], moments[:, j], label=f"r/R = {s:g}")
-    ax.set_xlabel("azimuth [deg]")
-    ax.set_ylabel("flap bending moment [N m]")
-    ax.set_title(f"{name}: {loads['method']}")
-    ax.grid(True, alpha=0.3)
-    ax.legend()
+    panels = [("flap_moment_N_m", "flap bending moment [N m]", loads["method"])]
+    if loads.get("chord_moment_N_m") is not None:
+        panels.append(("chord_moment_N_m", "chord bending moment [N m]", loads["chord_method"]))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7, 4.5 * len(panels)), squeeze=False)
+    for ax, (key, label, method) in zip(axes[:, 0], panels, strict=True):
+        moments = np.array(loads[key])
+        for j, s in enumerate(loads["stations_r_over_R"]):
+            ax.plot(loads["psi_deg"], moments[:, j], label=f"r/R = {s:g}")
+        ax.set_xlabel("azimuth [deg]")
+        ax.set_ylabel(label)
+        ax.set_title(f"{name}: {method}")
+        ax.grid(True, alpha=0.3)
+        ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -85,6 +85,26 @@ def test_loads_from_elastic_modes_in_json_and_csv(tmp_path):
     assert abs(np.mean(mc) - np.mean(fs)) < 0.2 * rms
 
 
+def test_chord_moments_beside_flap_in_text_csv_and_plot(tmp_path):
+    """With lag modes the chord bending moments come beside the flap moments: printed, in the CSV (a
+    column per station after the flap columns) and in a second plot panel; without them the text says
+    what they need."""
+    path = level3_file(tmp_path, "rotor_model: level3\nrotor_level3:\n  flap_modes: 2\n  lag_modes: 1\n"
+                                 "  inflow: uniform\n")
+    out_csv, out_png = tmp_path / "loads.csv", tmp_path / "loads.png"
+    run = study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--loads", "0.144,0.45",
+                "--loads-csv", out_csv, "--plot", out_png)
+    assert run.returncode == 0, run.stderr
+    assert "chord bending moment [N m, aft positive] (force summation, 1 elastic lag modes" in run.stdout
+    with open(out_csv) as handle:
+        rows = list(csv.reader(handle))
+    assert rows[0] == ["psi_deg", "flap_moment_N_m_r0.144", "flap_moment_N_m_r0.45",
+                       "chord_moment_N_m_r0.144", "chord_moment_N_m_r0.45"]
+    assert len(rows) == 73 and all(len(row) == 5 for row in rows)
+    chord_root = np.array([float(row[3]) for row in rows[1:]])
+    assert np.std(chord_root) > 0.0 and out_png.stat().st_size > 0
+
+
 def test_bad_input_is_one_line_exit_2(tmp_path):
     one_line_error(study("trim", BO105, "--mass-kg", 2300, "--airspeed-kt", 80, "--loads", "0.5"),
                    "--loads", "level3")

@@ -260,6 +260,12 @@ def _print_loads(loads: dict) -> None:
     step = max(1, len(loads["psi_deg"]) // 12)
     for psi, row in list(zip(loads["psi_deg"], loads["flap_moment_N_m"], strict=True))[step - 1::step]:
         print("  " + "  ".join([f"{psi:7.1f}"] + [f"{m:8.1f}" for m in row]))
+    if loads.get("chord_moment_N_m") is None:
+        print(f"  chord bending moment: {loads.get('chord_method', 'none')}")
+        return
+    print(f"  chord bending moment [N m, aft positive] ({loads['chord_method']}), blade 0, every 30 deg:")
+    for psi, row in list(zip(loads["psi_deg"], loads["chord_moment_N_m"], strict=True))[step - 1::step]:
+        print("  " + "  ".join([f"{psi:7.1f}"] + [f"{m:8.1f}" for m in row]))
 
 
 def _fuel_flow(aircraft, out, airspeed_m_s, args):

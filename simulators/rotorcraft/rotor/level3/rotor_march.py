@@ -96,6 +96,7 @@ class MarchResult:
     hub_pitch_N_m: float = float("nan")
     f_z_blade0: np.ndarray | None = None  # element normal force per span (N/m) of blade 0, steps x n_r
     generalised_forces: np.ndarray | None = None  # Q of every blade and mode, steps x n_blades x n_modes
+    f_x_blade0: np.ndarray | None = None  # element in-plane force per span (N/m, aft) of blade 0, steps x n_r
 
 
 @dataclass(frozen=True, eq=False)
@@ -255,6 +256,7 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
     q_hist = np.zeros((2 * steps_per_rev, nb, model.n_modes))
     psis = np.zeros(steps_per_rev)
     fz0 = np.zeros((steps_per_rev, model.r.size))
+    fx0 = np.zeros((steps_per_rev, model.r.size))
     gen = np.zeros((steps_per_rev, nb, model.n_modes))
     shedding = np.zeros((steps_per_rev, nb, model.r.size), bool) if hasattr(sec, "tau_v") else None
     lam_start = np.array(lam_state, copy=True)
@@ -279,6 +281,7 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
             loads[k1] = _hub_loads(model, f_z, f_x, slope, psi + offsets, q)
             psis[k1] = psi
             fz0[k1] = f_z[0]
+            fx0[k1] = f_x[0]
             gen[k1] = hist[-1]
             if shedding is not None:
                 shedding[k1] = sec.tau_v > 0.0
@@ -296,4 +299,4 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
     end = MarchState(q, v, hist, float(np.mod(psi, 2 * np.pi)), lam_state, sec, (f_z, f_x, slope))
     return MarchResult(float(mean[0]), float(mean[1]), float(mean[2]), float(mean[3]),
                        float(mean[3] * rot.omega_rad_s), ang, beta, b0, b1c, b1s, end, periodicity,
-                       shedding, last[:, 0, :].copy(), float(mean[4]), float(mean[5]), fz0, gen)
+                       shedding, last[:, 0, :].copy(), float(mean[4]), float(mean[5]), fz0, gen, fx0)

@@ -23,7 +23,7 @@ state and ``V = (mu^2 + (lambda_T + lambda_m) lambda_T) / V_T`` for all others (
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from math import pi, sqrt
 
 import numpy as np
@@ -62,6 +62,21 @@ class PetersHeInflow:
     """The model of one truncation; states as one vector ``[alpha (cosine) ..., beta (sine) ...]``."""
 
     basis: PetersHeBasis
+    _shapes: dict = field(default_factory=dict, repr=False)  # shape functions per radial grid (a cache)
+
+    def shapes_at(self, r) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``phi^c, phi^s`` at radii ``r`` and the harmonics ``m`` of the cosine and sine states, kept
+        per grid (a march evaluates them on the same stations every step)."""
+        r = np.asarray(r, dtype=float)
+        key = r.tobytes()
+        if key not in self._shapes:
+            phi_c, phi_s = self.basis.shape_functions(r)
+            m_c = np.array([m for m, _ in self.basis.cosine])
+            m_s = np.array([m for m, _ in self.basis.sine])
+            if len(self._shapes) > 8:
+                self._shapes.clear()
+            self._shapes[key] = (phi_c, phi_s, m_c, m_s)
+        return self._shapes[key]
 
     @property
     def n_cosine(self) -> int:
@@ -80,10 +95,8 @@ class PetersHeInflow:
         (``n_blades x n_r``, non-dimensional) at radii ``r`` with quadrature weights ``dr`` and blade
         azimuths ``azimuth_rad`` (``n_blades``)."""
         lift = np.asarray(lift_per_span, dtype=float) * np.asarray(dr, dtype=float)
-        phi_c, phi_s = self.basis.shape_functions(r)
+        phi_c, phi_s, m_c, m_s = self.shapes_at(r)
         psi = np.asarray(azimuth_rad, dtype=float)
-        m_c = np.array([m for m, _ in self.basis.cosine])
-        m_s = np.array([m for m, _ in self.basis.sine])
         radial_c = lift @ phi_c.T  # (blades, states): int L_q phi dr
         radial_s = lift @ phi_s.T
         tau_c = np.sum(radial_c * np.cos(np.outer(psi, m_c)), axis=0) / pi
@@ -127,10 +140,11 @@ class PetersHeInflow:
         out = []
         for l_mat, v, mass, s, t in ((lc, vdiag, self.basis.mass_c, states[:nc], tau[:nc]),
                                      (ls, flow.v, self.basis.mass_s, states[nc:], tau[nc:])):
-            a = -(np.broadcast_to(v, mass.shape)[:, None] / mass[:, None]) * np.linalg.inv(l_mat)
-            eye = np.eye(len(s))
-            rhs = s + 0.5 * dpsi * (a @ s) + dpsi * 0.5 * t / mass
-            out.append(np.linalg.solve(eye - 0.5 * dpsi * a, rhs))
+            # A = -D L^-1 with D = diag(v / K): A s_0 = -D (L^-1 s_0), and with s_1 = L z the implicit
+            # side (I - h A / 2) s_1 = (L + h D / 2) z: two solves, no inverse
+            d = np.broadcast_to(v, mass.shape) / mass
+            rhs = s - 0.5 * dpsi * d * np.linalg.solve(l_mat, s) + dpsi * 0.5 * t / mass
+            out.append(l_mat @ np.linalg.solve(l_mat + np.diag(0.5 * dpsi * d), rhs))
         return np.concatenate(out)
 
     def steady_states(self, tau, advance_ratio: float, free_stream_inflow: float) -> np.ndarray:
@@ -156,11 +170,9 @@ class PetersHeInflow:
 
     def inflow(self, states, r, azimuth_rad) -> np.ndarray:
         """``lambda`` at radii ``r`` (``n_r``) for azimuths ``azimuth_rad`` (``n_psi``): ``n_psi x n_r``."""
-        phi_c, phi_s = self.basis.shape_functions(r)
+        phi_c, phi_s, m_c, m_s = self.shapes_at(r)
         psi = np.asarray(azimuth_rad, dtype=float)
         nc = self.n_cosine
-        m_c = np.array([m for m, _ in self.basis.cosine])
-        m_s = np.array([m for m, _ in self.basis.sine])
         cos_part = (np.cos(np.outer(psi, m_c)) * states[:nc]) @ phi_c
         sin_part = (np.sin(np.outer(psi, m_s)) * states[nc:]) @ phi_s
         return cos_part + sin_part

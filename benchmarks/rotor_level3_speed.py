@@ -1,9 +1,9 @@
 """Speed of the level-3 rotor building blocks (issue 13): one wind-tunnel march revolution and one
 wind-tunnel trim of the Bo105 rotor (rigid flap mode and 6 elastic flap modes, 4 blades x 12 stations,
 72 steps per revolution); one Peters-He state-derivative evaluation (79 states) and one Leishman-Beddoes
-step of 4 x 12 elements; free-flight trims of the Bo105 (rigid flap mode, uniform momentum inflow,
-quasi-steady sections) at mu = 0.1 and 0.3, wall time and CPU time (the issue's target: 2 s on one
-core). Prints the measured times.
+step of 4 x 12 elements; free-flight trims of the Bo105 in the configuration of its aircraft file
+(Peters-He m = 0..4 / r^6, 6 elastic flap modes, quasi-steady sections) at mu = 0, 0.1, 0.2, 0.3 and
+0.35, wall time and CPU time (the issue's target: 2 s on one core). Prints the measured times.
 
 Run from the repository root: ``python benchmarks/rotor_level3_speed.py``.
 """
@@ -85,7 +85,7 @@ def free_flight(aircraft) -> None:
     from simulators.rotorcraft.rotor.level3.free_flight_trim import free_flight_trim
 
     rotor = aircraft_rotor(aircraft)
-    for mu in (0.1, 0.3):
+    for mu in (0.0, 0.1, 0.2, 0.3, 0.35):
         cond = FlightCondition(mass_kg=2300.0, airspeed_m_s=mu * aircraft.main_rotor.tip_speed_m_s)
         wall, cpu = time.perf_counter(), time.process_time()
         sol = free_flight_trim(aircraft, rotor.model, cond, rotor.grid)

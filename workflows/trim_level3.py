@@ -81,7 +81,7 @@ def bending_moments(rotor, solution, stations, aircraft) -> dict:
            "flap_moment_N_m": _rows(moments), "flap_moment_modal_curvature_N_m": _rows(curvature),
            "method": f"force summation, {n} elastic flap modes",
            "chord_moment_N_m": None, "chord_moment_modal_curvature_N_m": None,
-           "chord_method": "none: needs rotor_level3.lag_modes >= 1"}
+           "chord_method": "none: needs rotor_level3.lag_modes >= 1", "rotor_torque_N_m": None}
     if rotor.model.lag_modes is not None:
         out.update(_chord_moments(rotor, res, stations, aircraft))
     return out
@@ -93,8 +93,9 @@ def _rows(moments) -> list[list[float]]:
 
 def _chord_moments(rotor, res, stations, aircraft) -> dict:
     """Chord bending moments of blade 0 (positive bending the blade aft): force summation of drag,
-    lag inertia and centrifugal and flap Coriolis loads, and modal curvature."""
-    from simulators.rotorcraft.rotor.level3.chord_moments import march_chord_moments
+    lag inertia and centrifugal and flap Coriolis loads, and modal curvature; the rotor torque over the
+    revolution by force summation of the same in-plane loads."""
+    from simulators.rotorcraft.rotor.level3.chord_moments import march_chord_moments, march_hub_torque
 
     n_flap, n_lag = rotor.model.n_flap, rotor.model.lag_modes.n_modes
     mr = aircraft.main_rotor
@@ -102,11 +103,13 @@ def _chord_moments(rotor, res, stations, aircraft) -> dict:
     def flap_slope(r_m):
         return rotor.modal_solution.mode_shapes(r_m, derivative=1)[:n_flap]
 
-    moments, curvature = march_chord_moments(rotor.blade, rotor.lag_solution, n_lag, flap_slope,
-                                             rotor.blade.root_radius_m("flap"), n_flap, stations, res,
-                                             rotor.model.r, mr.root_cutout, mr.omega_rad_s)
+    common = (rotor.blade, rotor.lag_solution, n_lag, flap_slope, rotor.blade.root_radius_m("flap"), n_flap)
+    moments, curvature = march_chord_moments(*common, stations, res, rotor.model.r, mr.root_cutout,
+                                             mr.omega_rad_s)
+    torque = march_hub_torque(*common, res, rotor.model.r, mr.root_cutout, mr.omega_rad_s, mr.n_blades)
     return {"chord_moment_N_m": _rows(moments), "chord_moment_modal_curvature_N_m": _rows(curvature),
-            "chord_method": f"force summation, {n_lag} elastic lag modes (+ flap Coriolis loads)"}
+            "chord_method": f"force summation, {n_lag} elastic lag modes (+ flap Coriolis loads)",
+            "rotor_torque_N_m": [float(t) for t in torque]}
 
 
 def write_loads_csv(path: str, loads: dict) -> None:

@@ -39,7 +39,7 @@ def test_rigid_flap_foreshortening_rate():
     assert got[0] == pytest.approx(-(r - 0.3) * 0.05 * 2.0, rel=1e-12, abs=1e-15)
 
 
-def _chord_moments(n_modes: int):
+def _chord_moments(n_modes: int, torque: bool = False):
     opts = dataclasses.replace(BASE.rotor_level3, flap_modes=n_modes, lag_modes=n_modes, inflow="uniform",
                                sections="quasi_steady", radial_stations=12, steps_per_rev=72)
     aircraft = dataclasses.replace(BASE, rotor_model="level3", rotor_level3=opts)
@@ -47,6 +47,8 @@ def _chord_moments(n_modes: int):
     cond = FlightCondition(mass_kg=2300.0, airspeed_m_s=0.197 * aircraft.main_rotor.tip_speed_m_s)
     _, solution = trim_level3(aircraft, rotor, cond)
     loads = bending_moments(rotor, solution, STATIONS, aircraft)
+    if torque:
+        return np.array(loads["rotor_torque_N_m"]), solution.evaluation.result.torque_N_m
     return np.array(loads["chord_moment_N_m"]), np.array(loads["chord_moment_modal_curvature_N_m"])
 
 
@@ -64,3 +66,16 @@ def test_thesis_mode_convergence_of_the_chord_moment():
     spectrum = np.abs(np.fft.rfft(osc1[:, 0]))
     assert spectrum[1] / np.sqrt(np.sum(spectrum[1:] ** 2)) > 0.9
     assert np.std(six_curvature, axis=0) == pytest.approx(np.std(six, axis=0), rel=0.15)
+
+
+def test_force_summation_torque_balances_the_aerodynamic_torque():
+    """The rotor torque by force summation of the in-plane loads (drag, lag inertia, flap Coriolis),
+    3 + 3 modes at mu = 0.197: its mean is the march's aerodynamic torque within 1 % (the inertial and
+    Coriolis parts carry no mean over a periodic revolution: angular momentum; measured -0.46 %, the two
+    radial quadratures), and it holds harmonics of N_b = 4 per revolution only."""
+    torque, aerodynamic = _chord_moments(3, torque=True)
+    assert torque.mean() == pytest.approx(aerodynamic, rel=0.01)
+    spectrum = np.abs(np.fft.rfft(torque)) / torque.size
+    harmonics = np.arange(spectrum.size)
+    assert np.all(spectrum[harmonics % 4 != 0] < 1e-9 * abs(aerodynamic))
+    assert spectrum[4] > 1e-4 * abs(aerodynamic)

@@ -33,6 +33,7 @@ class FlapModes:
     damping_ratios: np.ndarray
     hinge_offset: float
     root_moment_N_m: np.ndarray | None = None
+    first_moment: np.ndarray | None = None  # int m r X_i dr (kg m per unit q; r from the shaft), per mode
 
     @property
     def n_modes(self) -> int:
@@ -56,7 +57,9 @@ def rigid_flap_mode(rotor: MainRotor, r: np.ndarray) -> FlapModes:
     slope = np.full_like(shape, 1.0 / root_i)
     w = np.array([rotor.flap_frequency_per_rev * rotor.omega_rad_s])
     root = np.array([root_i * rotor.omega_rad_s**2 * (rotor.flap_frequency_sq - 1.0)])
-    return FlapModes(r, shape, slope, w, np.zeros(1), rotor.hinge_offset, root)
+    e = rotor.hinge_offset   # uniform blade (as the frequency): int m r (r - e) = I (1 + 3e / (2(1 - e)))
+    first = np.array([root_i * (1.0 + 1.5 * e / (1.0 - e))])
+    return FlapModes(r, shape, slope, w, np.zeros(1), rotor.hinge_offset, root, first)
 
 
 def elastic_flap_modes(solution, rotor: MainRotor, r: np.ndarray, n_modes: int,
@@ -74,10 +77,13 @@ def elastic_flap_modes(solution, rotor: MainRotor, r: np.ndarray, n_modes: int,
     shape = solution.mode_shapes(r_m)[:n_modes]
     slope = solution.mode_shapes(r_m, derivative=1)[:n_modes]
     w = np.asarray(solution.frequencies_rad_s[:n_modes], dtype=float)
-    root = None
+    root = first = None
     if blade is not None:
         r_root = np.array([blade.root_radius_m(solution.direction)])
         root = (solution.mode_shapes(r_root, derivative=2)[:n_modes, 0]
                 * blade.ei_N_m2(solution.direction, r_root)[0])
+        fine = np.linspace(r_root[0], blade.radius_m, 801)
+        first = np.trapezoid(blade.mass_per_length_kg_m(fine) * fine * solution.mode_shapes(fine)[:n_modes],
+                             fine, axis=1)
     return FlapModes(np.asarray(r, dtype=float), shape, slope, w, np.full(n_modes, damping_ratio),
-                     rotor.hinge_offset, root)
+                     rotor.hinge_offset, root, first)

@@ -45,6 +45,8 @@ class WindTunnelCondition:
     induced_inflow: float
     density_kg_m3: float
     speed_of_sound_m_s: float
+    roll_rate_rad_s: float = 0.0   # steady hub angular rates (shaft axes): roll starboard-down positive,
+    pitch_rate_rad_s: float = 0.0  # pitch nose-up positive
 
 
 @dataclass(frozen=True)
@@ -156,7 +158,8 @@ class RotorModel:
                  + controls.theta1s_rad * sp)
         ut = r + flow.mu_x * sp + flow.mu_y * cp - v_dot / vt
         up = (lam_i - flow.mu_z + w_dot / vt
-              + slope * (flow.mu_x * cp - flow.mu_y * sp))
+              + slope * (flow.mu_x * cp - flow.mu_y * sp)
+              - r * (flow.roll_rate_rad_s * sp + flow.pitch_rate_rad_s * cp) / rot.omega_rad_s)
         theta_rate = rot.omega_rad_s * (controls.theta1s_rad * cp - controls.theta1c_rad * sp)
         d_t, d_q, new = self.sections.forces(section_state, theta, theta_rate, ut, up, self.lifting[None, :],
                                              vt, flow.speed_of_sound_m_s, rot.chord_m, dt)
@@ -177,6 +180,30 @@ class RotorModel:
             c_flap, c_lag = self.coriolis.generalised_forces(q[:, :nf], qdot[:, :nf], qdot[:, nf:])
             flap, lag = flap + c_flap, lag + c_lag
         return np.concatenate([flap, lag], axis=1)
+
+
+def hub_rate_forces(model: RotorModel, flow: WindTunnelCondition, psi_b) -> np.ndarray | float:
+    """Gyroscopic generalised forces of steady hub angular rates (n_blades x n_modes, or 0.0): the
+    Coriolis acceleration of the blade turning at ``Omega`` in a hub turning at ``(p, q)`` gives the flap
+    load per span ``2 m Omega r (p cos psi - q sin psi)`` (``psi`` from downstream; derived from the
+    angular velocity ``Omega z + omega`` and acceleration ``Omega omega x z`` of the blade frame, to first
+    order in the rates), so ``Q_i = 2 Omega (p cos psi - q sin psi) int m r X_i dr``; the aerodynamic
+    part (the hub rotation's normal velocity at the element) is in :meth:`RotorModel.element_loads`."""
+    p, q = flow.roll_rate_rad_s, flow.pitch_rate_rad_s
+    if p == 0.0 and q == 0.0:
+        return 0.0
+    if model.modes.first_moment is None:
+        raise ValueError("hub angular rates need the flap modes' first moments int m r X dr")
+    psi_b = np.asarray(psi_b, dtype=float)
+    flap = (2.0 * model.rotor.omega_rad_s * (p * np.cos(psi_b) - q * np.sin(psi_b)))[:, None] \
+        * model.modes.first_moment[None, :]
+    out = np.zeros((psi_b.size, model.n_modes))
+    out[:, :model.n_flap] = flap
+    return out
+
+
+def _forces(model: RotorModel, flow, f_z, f_x, q, qdot, psi_b):
+    return model.generalised_forces(f_z, f_x, q, qdot) + hub_rate_forces(model, flow, psi_b)
 
 
 def rotor_model(rotor: MainRotor, modes: FlapModes, r, weight, lifting, sections=None,
@@ -249,8 +276,8 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
     else:
         f_z, f_x, slope = state.element_forces
     if not np.any(hist):
-        hist[:] = model.generalised_forces(f_z, f_x, q, v)  # start-up: constant forcing history
-    hist[-1] = model.generalised_forces(f_z, f_x, q, v)
+        hist[:] = _forces(model, flow, f_z, f_x, q, v, psi + offsets)  # start-up: constant forcing history
+    hist[-1] = _forces(model, flow, f_z, f_x, q, v, psi + offsets)
     n_total = n_revs * steps_per_rev
     loads = np.zeros((steps_per_rev, 6))
     q_hist = np.zeros((2 * steps_per_rev, nb, model.n_modes))
@@ -265,14 +292,15 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
             lam_start = np.array(lam_state, copy=True)
         q_p, v_p = integ.step(q, v, hist, stencil="explicit")
         fz_p, fx_p, _, _ = model.element_loads(q_p, v_p, psi + dpsi + offsets, controls, flow, lam, sec, dt)
-        window = np.concatenate([hist[1:], model.generalised_forces(fz_p, fx_p, q_p, v_p)[None]], axis=0)
+        predicted = _forces(model, flow, fz_p, fx_p, q_p, v_p, psi + dpsi + offsets)
+        window = np.concatenate([hist[1:], predicted[None]], axis=0)
         q_old = q
         q, v = integ.step(q, v, window, stencil="implicit")
         lam_state = inflow.advance(lam_state, f_z, psi + offsets, dpsi, q_old)
         psi += dpsi
         lam = inflow.at(lam_state, model.r, psi + offsets)
         f_z, f_x, slope, sec = model.element_loads(q, v, psi + offsets, controls, flow, lam, sec, dt)
-        hist = np.concatenate([hist[1:], model.generalised_forces(f_z, f_x, q, v)[None]], axis=0)
+        hist = np.concatenate([hist[1:], _forces(model, flow, f_z, f_x, q, v, psi + offsets)[None]], axis=0)
         k = n - (n_total - 2 * steps_per_rev)
         if k >= 0:
             q_hist[k] = q

@@ -27,6 +27,9 @@ def add_model_switches(parser: argparse.ArgumentParser) -> None:
                              "aircraft file's)")
     parser.add_argument("--fuselage-geometry", metavar="FILE.yaml", dest="fuselage_geometry",
                         help="a file whose fuselage_geometry section is the body of the interference")
+    parser.add_argument("--fuselage-wake", choices=("off", "momentum", "disc"), dest="fuselage_wake",
+                        help="the rotor wake on the fuselage, iterated with the trim (default: the "
+                             "study's, else the geometry's rotor_wake)")
 
 
 def apply_model_switches(study: Study, args: argparse.Namespace) -> Study:
@@ -34,10 +37,12 @@ def apply_model_switches(study: Study, args: argparse.Namespace) -> Study:
     rotor = getattr(args, "rotor", None)
     interference = getattr(args, "fuselage_interference", None)
     geometry = getattr(args, "fuselage_geometry", None)
-    if rotor is None and interference is None and geometry is None:
+    wake = getattr(args, "fuselage_wake", None)
+    if rotor is None and interference is None and geometry is None and wake is None:
         return study
     if study.adapter.name != MISSION_ADAPTER:
-        option = "--rotor" if rotor else "--fuselage-interference" if interference else "--fuselage-geometry"
+        option = ("--rotor" if rotor else "--fuselage-interference" if interference
+                  else "--fuselage-geometry" if geometry else "--fuselage-wake")
         raise InputError(None, option, f"a study of the {MISSION_ADAPTER} adapter", got=study.adapter.name)
     config = dict(study.adapter.config)
     numerics = dict(config.get("numerics") or {})
@@ -45,6 +50,8 @@ def apply_model_switches(study: Study, args: argparse.Namespace) -> Study:
         numerics["rotor_model"] = rotor
     if interference is not None:
         numerics["fuselage_interference"] = interference == "on"
+    if wake is not None:
+        numerics["fuselage_wake"] = wake
     config["numerics"] = numerics
     if geometry is not None:  # the study's paths are relative to its folder
         config["fuselage_geometry"] = os.path.relpath(os.path.abspath(geometry), study.base_dir)

@@ -1,8 +1,10 @@
 """The rotor model and the fuselage interference an evaluation flies, from three levels of settings:
 the aircraft file (``rotor_model``, ``fuselage_interference``, ``fuselage_geometry``), a study
 (``adapter.config.numerics.rotor_model`` / ``.fuselage_interference``, ``adapter.config.fuselage_geometry``)
-and a command (``--rotor``, ``--fuselage-interference``, ``--fuselage-geometry``). A setting given at a
-later level replaces the earlier one; ``None`` keeps it (docs/fuselage.md, docs/rotor-level3.md).
+and a command (``--rotor``, ``--fuselage-interference``, ``--fuselage-geometry``); the rotor wake on the
+body is the geometry's ``rotor_wake``, replaced by ``numerics.fuselage_wake`` / ``--fuselage-wake``.
+A setting given at a later level replaces the earlier one; ``None`` keeps it (docs/fuselage.md,
+docs/rotor-level3.md).
 """
 
 from __future__ import annotations
@@ -12,7 +14,12 @@ from pathlib import Path
 
 from simulators.errors import InputError
 from simulators.rotorcraft.aircraft import Aircraft
-from simulators.rotorcraft.fuselage.config import SECTION, check_hub_and_disc, load_fuselage_interference
+from simulators.rotorcraft.fuselage.config import (
+    SECTION,
+    WAKES,
+    check_hub_and_disc,
+    load_fuselage_interference,
+)
 
 ROTOR_MODELS = ("level1", "level3")
 
@@ -29,13 +36,14 @@ class ModelChoice:
     fuselage_geometry_file: Path | None = None
     source: Path | None = None
     prefix: str = ""
+    fuselage_wake: str | None = None  # the geometry's rotor_wake: off | momentum | disc
 
 
 def select_models(aircraft: Aircraft, *choices: ModelChoice) -> Aircraft:
     """``aircraft`` with the choices applied in order (later ones win). Switching the interference on
     needs a fuselage geometry (the aircraft file's or a named file's): else an :class:`InputError` naming
     the key; the hub and disc are checked clear of the body when the interference is on."""
-    rotor, enabled = aircraft.rotor_model, aircraft.fuselage_interference
+    rotor, enabled, wake = aircraft.rotor_model, aircraft.fuselage_interference, None
     geometry = aircraft.fuselage_geometry
     for choice in choices:
         if choice.rotor_model is not None:
@@ -50,6 +58,13 @@ def select_models(aircraft: Aircraft, *choices: ModelChoice) -> Aircraft:
             if geometry is None:
                 raise InputError(choice.fuselage_geometry_file, SECTION,
                                  "a fuselage_geometry section (the file is named as the fuselage geometry)")
+        if choice.fuselage_wake is not None:
+            if choice.fuselage_wake not in WAKES:
+                raise InputError(choice.source, f"{choice.prefix}fuselage_wake", " | ".join(WAKES),
+                                 got=choice.fuselage_wake)
+            wake = choice.fuselage_wake
+    if wake is not None and geometry is not None:
+        geometry = dataclasses.replace(geometry, rotor_wake=wake)
     if enabled:
         if geometry is None:
             raise InputError(aircraft.source_file, SECTION,

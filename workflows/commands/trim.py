@@ -86,6 +86,9 @@ def register(sub) -> None:
                         help="the fuselage panel model's inflow at the rotor (default: the aircraft file's)")
     parser.add_argument("--fuselage-geometry", metavar="FILE.yaml", dest="fuselage_geometry",
                         help="a file whose fuselage_geometry section is the body of the interference")
+    parser.add_argument("--fuselage-wake", choices=("off", "momentum", "disc"), dest="fuselage_wake",
+                        help="the rotor wake on the fuselage, iterated with the trim "
+                             "(default: the geometry's rotor_wake)")
     parser.add_argument("--loads", metavar="R1,R2,...",
                         help="level 3: flap bending moments against azimuth at these stations r/R")
     parser.add_argument("--loads-csv", metavar="FILE.csv", help="write the --loads moments as CSV")
@@ -126,7 +129,8 @@ def _aircraft(args: argparse.Namespace, aircraft):
 
     interference = None if args.fuselage_interference is None else args.fuselage_interference == "on"
     geometry = Path(args.fuselage_geometry) if args.fuselage_geometry else None
-    return select_models(aircraft, ModelChoice(args.rotor, interference, geometry, None, "--"))
+    return select_models(aircraft, ModelChoice(args.rotor, interference, geometry, None, "--",
+                                               args.fuselage_wake))
 
 
 def _check_condition(args: argparse.Namespace) -> None:

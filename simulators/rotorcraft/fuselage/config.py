@@ -14,6 +14,8 @@ false) and the ``fuselage_geometry`` section (documented in docs/fuselage.md):
       rotor_radius_m: 4.91     # default: main_rotor.radius_m
       shaft_tilt_deg: 3.0      # disc tilted forward of the body by this; default main_rotor.shaft_tilt_deg
       solution: exact          # exact | explicit (the thesis' Eq. 5.6)
+      rotor_wake: off          # off | momentum | disc: the rotor downwash on the body, iterated with the
+                               # trim to a fixed point (wake_fixed_point.py, wake_trims.py)
 
 Bad values raise :class:`simulators.errors.InputError` naming the file and the key; a hub inside the
 body or a disc cutting through it is bad input too.
@@ -37,15 +39,18 @@ from simulators.rotorcraft.fuselage.mesh import PanelMesh, check_mesh
 from simulators.rotorcraft.fuselage.mesh_csv import read_panel_csv
 from simulators.rotorcraft.fuselage.robin import ROBIN_LENGTH, robin_mesh
 from simulators.rotorcraft.fuselage.shapes import body_of_revolution
+from simulators.rotorcraft.fuselage.wake_fixed_point import MAX_PASSES, TOLERANCE
 
 SECTION = "fuselage_geometry"
 BODIES = ("robin", "revolution", "mesh_file")
 MAX_PANELS = 6000  # the N x N tangency matrix and its point-source part: about 0.3 GB each at this size
 KEYS = {"body", "length_m", "pylon", "panels_along", "panels_around", "stations_m", "radius_m", "mesh_file",
-        "hub_position_m", "rotor_radius_m", "shaft_tilt_deg", "solution"}
+        "hub_position_m", "rotor_radius_m", "shaft_tilt_deg", "solution", "rotor_wake"}
+WAKES = ("off", "momentum", "disc")  # the rotor wake on the body: off, or its development (wake.py)
 
 # the panel code's field evaluation, part of the deck keys (decks built with another are rebuilt)
 FIELD_MODEL = "treecode-1"
+WAKE_MODEL = "fixed-point-1"  # the wake iteration (wake_trims.py), part of the deck keys with the wake on
 
 
 @dataclass(frozen=True)
@@ -65,6 +70,7 @@ class FuselageGeometry:
     rotor_radius_m: float
     shaft_tilt_rad: float
     solution: str
+    rotor_wake: str = "off"
 
     def mesh(self) -> PanelMesh:
         return _build_mesh(self)
@@ -80,6 +86,10 @@ class FuselageGeometry:
         if self.mesh_file is not None:
             data["mesh_file"] = hashlib.sha256(self.mesh_file.read_bytes()).hexdigest()
         data["field_model"] = FIELD_MODEL
+        data.pop("rotor_wake")   # absent when off: the keys of decks without the wake are unchanged
+        if self.rotor_wake != "off":
+            data["rotor_wake"] = {"development": self.rotor_wake, "tolerance": TOLERANCE,
+                                  "max_passes": MAX_PASSES, "model": WAKE_MODEL}
         return data
 
     def flow(self) -> FuselageFlow:
@@ -181,6 +191,10 @@ def _parse_geometry(file: Path, section: Any, rotor: Mapping) -> FuselageGeometr
     solution = section.get("solution", "exact")
     if solution not in ("exact", "explicit"):
         raise InputError(file, f"{SECTION}.solution", "exact | explicit", got=solution)
+    wake = section.get("rotor_wake", "off")
+    wake = {False: "off"}.get(wake, wake) if isinstance(wake, bool) else wake   # YAML reads off as false
+    if wake not in WAKES:
+        raise InputError(file, f"{SECTION}.rotor_wake", " | ".join(WAKES), got=wake)
     stations, radius, mesh_file = (), (), None
     if body == "revolution":
         stations, radius = _vector(file, section, "stations_m"), _vector(file, section, "radius_m")
@@ -209,7 +223,7 @@ def _parse_geometry(file: Path, section: Any, rotor: Mapping) -> FuselageGeometr
                             1e-3, 50.0),
         shaft_tilt_rad=math.radians(_get(file, {"shaft_tilt_deg": tilt}, "shaft_tilt_deg", "number", 0.0,
                                          -30.0, 30.0)),
-        solution=solution,
+        solution=solution, rotor_wake=wake,
     )
 
 

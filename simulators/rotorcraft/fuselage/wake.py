@@ -17,8 +17,9 @@ its depth s below the disc:
 
 The disc distribution v_i(x, y) is :class:`DiscInflow`: uniform (level 1's and level 3's momentum
 inflow) or Drees' linear variation (level 1's ``inflow: drees``, Drees 1949, Leishman 2006 Table 3.2).
-A Peters-He rotor can pass its own distribution through the same class once its states are exposed
-by the free-flight trim (not done here).
+:class:`TabulatedDiscInflow` carries any distribution given on a polar grid of the disc: the Peters-He
+wake of the level-3 free-flight trim (its induced inflow at the trim's final inflow states,
+:mod:`.wake_trims`).
 """
 
 from __future__ import annotations
@@ -53,6 +54,38 @@ class DiscInflow:
 
     def at(self, x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
         return self.v0_m_s * (1.0 + (self.kx * np.asarray(x_m) + self.ky * np.asarray(y_m)) / self.radius_m)
+
+
+@dataclass(frozen=True, eq=False)
+class TabulatedDiscInflow:
+    """Induced velocity (m/s, positive down) tabulated at radii ``r_m`` (from 0 to the disc radius) and
+    azimuths ``psi_rad`` (from the tail towards starboard, ``n_psi`` values over one turn, uniformly
+    spaced from 0), ``values_m_s`` (n_r, n_psi), interpolated bilinearly (periodic in azimuth);
+    ``v0_m_s`` is its area-weighted mean (the transport of the wake)."""
+
+    r_m: np.ndarray
+    psi_rad: np.ndarray
+    values_m_s: np.ndarray
+
+    @property
+    def radius_m(self) -> float:
+        return float(self.r_m[-1])
+
+    @property
+    def v0_m_s(self) -> float:
+        weights = np.gradient(self.r_m) * self.r_m
+        return float(np.sum(self.values_m_s.mean(axis=1) * weights) / np.sum(weights))
+
+    def at(self, x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
+        from scipy.interpolate import RegularGridInterpolator
+
+        psi = np.append(self.psi_rad, 2.0 * np.pi)
+        table = np.concatenate([self.values_m_s, self.values_m_s[:, :1]], axis=1)
+        interp = RegularGridInterpolator((self.r_m, psi), table, bounds_error=False, fill_value=None)
+        x, y = np.broadcast_arrays(np.asarray(x_m, float), np.asarray(y_m, float))
+        query = np.stack([np.minimum(np.hypot(x, y), self.radius_m).ravel(),
+                          np.mod(np.arctan2(y, x), 2.0 * np.pi).ravel()], axis=-1)
+        return interp(query).reshape(x.shape)
 
 
 def development_factor(depth_m: np.ndarray, radius_m: float, development: str) -> np.ndarray:

@@ -157,6 +157,7 @@ class Numerics(Schema):
     # the study's choice over the aircraft file's (None: the file's); simulators.rotorcraft.model_selection
     rotor_model: Literal["level1", "level3"] | None = None
     fuselage_interference: Annotated[bool, Field(strict=True)] | None = None
+    fuselage_wake: Literal["off", "momentum", "disc"] | None = None  # the geometry's rotor_wake
 
 
 class MissionAdapterConfig(Schema):

@@ -28,6 +28,7 @@ import numpy as np
 from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.atmosphere import isa
 from simulators.rotorcraft.deck_cache import cached_deck
+from simulators.rotorcraft.fuselage.wake_trims import level1_wake_raw, wake_on
 from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
 from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
 from simulators.rotorcraft.rotor.level1.deck_spline import AxisSpline, spline_coefficients
@@ -174,8 +175,12 @@ def build_deck(aircraft: Aircraft, axes: dict[str, np.ndarray]) -> dict[str, np.
         s = slice(start, start + _CHUNK)
         cw, mu, lc, mtip = (flat[k][s] for k in ("cw", "mu", "lc", "mtip"))
         c = node_condition(aircraft, cw, mu, lc, mtip, kg[s])
-        x, converged, _ = solve(aircraft, c, grid=grid)
-        table[s] = table_columns(aircraft, raw_outputs(aircraft, grid, x, c), converged, c, cw, mu, lc)
+        if wake_on(aircraft):  # the rotor wake on the body, each node at its fixed point (docs/fuselage.md)
+            raw, converged = level1_wake_raw(aircraft, grid, c, solve, raw_outputs)
+        else:
+            x, converged, _ = solve(aircraft, c, grid=grid)
+            raw = raw_outputs(aircraft, grid, x, c)
+        table[s] = table_columns(aircraft, raw, converged, c, cw, mu, lc)
     table = np.where(np.isfinite(table), table, 0.0)
     shape = tuple(axes[k].size for k in names)
     return {**{f"axis_{k}": v for k, v in axes.items()}, "table": table.reshape(*shape, len(KEYS))}

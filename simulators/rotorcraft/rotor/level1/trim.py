@@ -24,6 +24,7 @@ import numpy as np
 
 from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.atmosphere import CEILING_M, isa
+from simulators.rotorcraft.fuselage.wake_trims import level1_wake_raw, wake_on
 from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
 from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid
 from simulators.rotorcraft.rotor.level1.inflow import (
@@ -259,9 +260,12 @@ def trim_conditions(aircraft: Aircraft, mass_kg, airspeed_m_s, climb_rate_m_s, a
     mass_kg = np.asarray(mass_kg, dtype=float)
     c, reason = physical_condition(aircraft, mass_kg, *(np.asarray(a, dtype=float) for a in (
         airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad, isa_dev_K, height_agl_m)))
+    bank = np.asarray(bank_rad, dtype=float) * np.ones(c.weight.size)
+    if grid is None and wake_on(aircraft):  # the rotor wake on the body at its fixed point (docs/fuselage.md)
+        raw, converged = level1_wake_raw(aircraft, aircraft_grid(aircraft), c, solve, raw_outputs)
+        return finish(aircraft, raw, reason, converged, bank, np.zeros(c.weight.size))
     grid = grid or aircraft_grid(aircraft)
     x, converged, iterations = solve(aircraft, c, grid=grid)
-    bank = np.asarray(bank_rad, dtype=float) * np.ones(x.shape[0])
     return assemble(aircraft, grid, x, c, converged, reason, bank, iterations)
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from simulators.rotorcraft.aircraft import Aircraft
+from simulators.rotorcraft.fuselage.wake_trims import level3_wake_raw, wake_on
 from simulators.rotorcraft.rotor.level1 import trim as level1
 
 from .aircraft_rotor import AircraftRotor, aircraft_rotor
@@ -27,13 +28,17 @@ def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c) -> tuple[dict[str, n
     for i in range(n):
         ci = c.take(np.array([i]))
         try:
-            sol = trim_physical(aircraft, rotor.model, ci, rotor.grid, steps_per_rev=rotor.steps_per_rev)
+            if wake_on(aircraft):  # the rotor wake on the body at its fixed point (docs/fuselage.md)
+                rows.append(level3_wake_raw(aircraft, rotor, ci, trim_physical, level1_style_raw,
+                                            TrimError))
+            else:
+                sol = trim_physical(aircraft, rotor.model, ci, rotor.grid, steps_per_rev=rotor.steps_per_rev)
+                rows.append(level1_style_raw(aircraft, sol, ci, rotor.grid))
         except TrimError as error:
             x, _, _ = level1.solve(aircraft, ci, grid=rotor.grid)
             rows.append(level1.raw_outputs(aircraft, rotor.grid, x, ci))
             errors.append(str(error))
             continue
-        rows.append(level1_style_raw(aircraft, sol, ci, rotor.grid))
         converged[i] = True
         errors.append("")
     raw = {k: np.concatenate([np.atleast_1d(r[k]) for r in rows]) for k in rows[0]} if rows else {}

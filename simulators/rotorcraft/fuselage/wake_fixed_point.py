@@ -1,0 +1,73 @@
+"""The rotor wake on the fuselage as a fixed point (Goulos 2012 sec. 5.2.2; issue 14).
+
+The downwash the body sees depends on the trimmed rotor (its induced inflow distribution, attitude and
+wake skew), and the body's perturbation of that downwash changes the rotor inflow and so the trim:
+
+    trim(wake term T_k) -> rotor inflow, attitude -> wake on the body -> panel solve -> T_{k+1}
+
+(:func:`.wake_coupling.wake_inflow_ratio` is the arrow from the trim to T). Pass 0 trims with the
+free-stream interference only (T_0 = 0); the iteration stops when the largest change of the wake term
+over the rotor grid, ``max |T_{k+1} - T_k|`` (inflow ratio, a fraction of the tip speed), falls below
+``tolerance``: the last trim then used a wake term that its own wake reproduces within the tolerance.
+``max_passes`` caps the trims; a condition that does not meet the tolerance within the cap is reported
+(``converged`` False), never hidden. The contraction is strong (the wake term is a fraction of the
+induced inflow, which the body changes by a few per cent), so two or three passes are typical.
+
+:func:`iterate_wake` is the iteration for any trim (a callable of the wake term); the level-1 and
+level-3 trims of one condition are in :mod:`.wake_trims`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+TOLERANCE = 2e-5   # inflow ratio: 4 mm/s at the Bo105's 218 m/s tip speed (the induced inflow ~ 0.05)
+MAX_PASSES = 8
+
+
+@dataclass(frozen=True)
+class WakeState:
+    """What one trim pass hands to the wake: the trim's outputs and the wake term they produce."""
+
+    raw: dict[str, np.ndarray]
+    next_term: np.ndarray
+
+
+@dataclass(frozen=True)
+class WakeFixedPoint:
+    """The result of :func:`iterate_wake`: the outputs of the last trim, the wake term it used, the
+    number of trims, the largest change of the term at each pass and whether the tolerance was met."""
+
+    raw: dict[str, np.ndarray]
+    wake_term: np.ndarray
+    passes: int
+    changes: tuple[float, ...]
+    converged: bool
+
+    @property
+    def change(self) -> float:
+        """The last ``max |T_{k+1} - T_k|``: below the tolerance when ``converged``."""
+        return self.changes[-1]
+
+
+def iterate_wake(trim_pass: Callable[[np.ndarray | None], WakeState], *, tolerance: float = TOLERANCE,
+                 max_passes: int = MAX_PASSES) -> WakeFixedPoint:
+    """Fixed-point iteration T_{k+1} = G(T_k) of the wake term, G being ``trim_pass`` (a trim with the
+    given wake term, None for the free-stream interference only, returning its outputs and the wake
+    term of its trimmed rotor). Stops at ``max |T_{k+1} - T_k| < tolerance`` or after ``max_passes``
+    trims (at least 2: the free-stream pass and one with the wake)."""
+    if not tolerance > 0.0 or max_passes < 2:
+        raise ValueError("tolerance must be positive and max_passes at least 2")
+    state = trim_pass(None)
+    term = np.zeros_like(state.next_term)
+    changes = [float(np.max(np.abs(state.next_term)))]          # |T_1 - T_0|
+    for passes in range(2, max_passes + 1):
+        term = state.next_term
+        state = trim_pass(term)
+        changes.append(float(np.max(np.abs(state.next_term - term))))  # |T_{k+1} - T_k|
+        if changes[-1] < tolerance:
+            return WakeFixedPoint(state.raw, term, passes, tuple(changes), True)
+    return WakeFixedPoint(state.raw, term, max_passes, tuple(changes), False)

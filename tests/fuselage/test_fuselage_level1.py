@@ -32,7 +32,10 @@ def test_level1_inflow_matches_the_hub_axes_field(geometry):
     rr, pp = np.meshgrid(r * geometry.rotor_radius_m, psi, indexing="ij")
     hub_points = np.stack([-rr * np.cos(pp), rr * np.sin(pp), 0 * rr], axis=-1).reshape(-1, 3)
     w = geometry.flow().hub_axes_perturbation(hub_points, speed, alpha, 0.0, alpha - geometry.shaft_tilt_rad)
-    np.testing.assert_allclose(lam.ravel(), w[:, 2] * speed / 218.0, rtol=1e-9, atol=1e-12)
+    # the grid's influence matrix (exact / quadrupole pairs) against the treecode of the hub-axes API:
+    # within the treecode's tested error (1e-3 of the largest |v|, test_fuselage_treecode.py)
+    reference = w[:, 2] * speed / 218.0
+    np.testing.assert_allclose(lam.ravel(), reference, rtol=0.0, atol=1e-3 * np.abs(reference).max())
     # up-wash ahead of the hub (psi = 180 deg): negative inflow there, positive behind (psi = 0)
     assert lam[1, 4] < 0.0 < lam[1, 0]
 

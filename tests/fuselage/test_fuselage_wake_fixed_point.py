@@ -143,3 +143,40 @@ def test_the_switch_enters_the_deck_key_and_bad_values_are_errors(aircraft_pair,
     good = tmp_path / "on.yaml"
     good.write_text(small_geometry_file.read_text().replace("body: robin", "body: robin\n  rotor_wake: disc"))
     assert load_fuselage_interference(good).geometry.rotor_wake == "disc"
+
+
+def test_level3_peters_he_distribution_feeds_the_wake_and_converges(small_geometry_file):
+    from simulators.rotorcraft.aircraft import load_aircraft
+    from simulators.rotorcraft.fuselage.wake_trims import level3_wake_trim, peters_he_inflow
+    from simulators.rotorcraft.model_selection import ModelChoice, select_models
+    from simulators.rotorcraft.rotor.level3.aircraft_rotor import aircraft_rotor
+    from simulators.rotorcraft.rotor.level3.free_flight_trim import trim_physical
+    from simulators.rotorcraft.rotor.level3.trim_outputs import level1_style_raw
+
+    plain = load_aircraft(ROOT / "studies/aircraft/bo105.yaml")
+    assert plain.rotor_level3.inflow == "peters_he"
+    aircraft = select_models(plain, ModelChoice(rotor_model="level3", fuselage_interference=True,
+                                                fuselage_geometry_file=small_geometry_file,
+                                                fuselage_wake="momentum"))
+    rotor = aircraft_rotor(aircraft)
+    c = _condition(aircraft, 0.0)
+    sol = trim_physical(aircraft, rotor.model, c, rotor.grid, steps_per_rev=rotor.steps_per_rev)
+    raw = level1_style_raw(aircraft, sol, c, rotor.grid)
+    table = peters_he_inflow(aircraft, rotor.model, sol.evaluation.inflow_states, float(c.ground[0]))
+    # the table is the Peters-He inflow itself at disc points (x to the tail = azimuth 0, y to starboard
+    # = azimuth 90 deg): evaluated by the wake model at off-grid radii and azimuths
+    vt, radius = aircraft.main_rotor.tip_speed_m_s, aircraft.main_rotor.radius_m
+    r, psi = np.array([0.33, 0.61, 0.87]), np.array([0.4, 2.2, 4.1, 5.7])
+    rr, pp = np.meshgrid(r * radius, psi)
+    states = np.random.default_rng(3).normal(size=sol.evaluation.inflow_states.size)  # every harmonic
+    random = peters_he_inflow(aircraft, rotor.model, states, 1.0)
+    for s, tab, tol in ((sol.evaluation.inflow_states, table, 0.02), (states, random, 0.06)):
+        direct = rotor.model.wake.inflow(s[:-1], r, psi) * vt                          # n_psi x n_r
+        np.testing.assert_allclose(tab.at(rr * np.cos(pp), rr * np.sin(pp)), direct,
+                                   atol=tol * np.abs(direct).max())   # bilinear table
+    assert np.ptp(table.values_m_s[5:]) > 0.1 * table.v0_m_s       # and it is not uniform
+    fixed = level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw)
+    assert fixed.converged and fixed.passes <= 5 and fixed.change < TOLERANCE
+    # hover, Peters-He: the body's blockage lowers the power a little (thesis: nearly unchanged)
+    change = fixed.raw["main_rotor_power_W"][0] / raw["main_rotor_power_W"][0] - 1.0
+    assert -0.03 < change < 0.0

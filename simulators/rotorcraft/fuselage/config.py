@@ -49,7 +49,7 @@ KEYS = {"body", "length_m", "pylon", "panels_along", "panels_around", "stations_
 WAKES = ("off", "momentum", "disc")  # the rotor wake on the body: off, or its development (wake.py)
 
 # the panel code's field evaluation, part of the deck keys (decks built with another are rebuilt)
-FIELD_MODEL = "treecode-1"
+FIELD_MODEL = "grid-matrix-1"  # the rotor grid's field: exact / quadrupole influence matrix (level1.py)
 WAKE_MODEL = "fixed-point-1"  # the wake iteration (wake_trims.py), part of the deck keys with the wake on
 
 

@@ -195,6 +195,21 @@ class SelfInfluence:
         return out
 
 
+def velocity_matrix(mesh: PanelMesh, points: np.ndarray, near_ratio: float = NEAR_RATIO) -> np.ndarray:
+    """Velocity (M, 3, N) at M points per unit strength of each of the N panels: the exact closed form
+    within ``near_ratio`` panel diameters, point source plus quadrupole beyond (every pair; for the
+    fixed points of a rotor grid, computed once)."""
+    points = np.atleast_2d(np.asarray(points, dtype=float))
+    out = np.empty((len(points), mesh.n_panels, 3))
+    rows = max(1, CHUNK_PAIRS // (4 * mesh.n_panels))
+    for start in range(0, len(points), rows):
+        block = points[start:start + rows]
+        pi, pj = np.meshgrid(np.arange(len(block)), np.arange(mesh.n_panels), indexing="ij")
+        v = _close_velocity(mesh, pj.ravel(), block[pi.ravel()], near_ratio)
+        out[start:start + len(block)] = v.reshape(len(block), mesh.n_panels, 3)
+    return out.transpose(0, 2, 1)
+
+
 def _close_pairs(mesh: PanelMesh, points: np.ndarray, far_ratio: float) -> tuple[np.ndarray, np.ndarray]:
     """(point index, panel index) of every pair closer than ``far_ratio`` panel diameters (k-d tree)."""
     from scipy.spatial import cKDTree

@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from simulators.rotorcraft.fuselage.config import FuselageGeometry
+from simulators.rotorcraft.fuselage.influence import velocity_matrix
 
 
 class Level1Interference:
@@ -33,11 +34,13 @@ class Level1Interference:
         points = flow.hub_m + shaft_points @ body_to_shaft @ geometry_to_body  # shaft -> body -> geometry
         self.shape = rr.shape
         self.flow, self.points_m = flow, points
-        # unit fields: downward (shaft z) perturbation per unit relative wind along geometry x, y, z
+        # the downward (shaft z) perturbation at the points per unit strength of each panel (exact
+        # closed form near a panel, quadrupole beyond; once per geometry and grid), and from it the unit
+        # fields: downward perturbation per unit relative wind along geometry x, y, z
         to_shaft = body_to_shaft @ geometry_to_body
         self.geometry_to_shaft = to_shaft
-        self.unit_w = np.stack([(sol.perturbation(points) @ to_shaft.T)[:, 2]
-                                for sol in flow.unit_solutions()])
+        self.field_z = np.einsum("k,mkn->mn", to_shaft[2], velocity_matrix(flow.mesh, points))
+        self.unit_w = np.stack([self.field_z @ sol.sigma for sol in flow.unit_solutions()])
 
     def lambda_extra(self, u_m_s, v_m_s, w_m_s, tip_speed_m_s: float) -> np.ndarray:
         """Inflow ratio (N, n_radial, n_azimuth), positive down, for body velocities (N,) u forward,

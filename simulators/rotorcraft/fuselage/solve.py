@@ -16,6 +16,7 @@ potential V a^3 cos(theta) / (3 r^2), the exact doublet V a^3 cos(theta) / (2 r^
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.linalg
@@ -35,7 +36,12 @@ class SourceSolution:
     sigma: np.ndarray
     onset_m_s: np.ndarray
     solution: str
-    surface_velocity_m_s: np.ndarray  # total velocity at the centroids (outer side)
+    influence: SelfInfluence
+
+    @cached_property
+    def surface_velocity_m_s(self) -> np.ndarray:
+        """Total velocity at the centroids (outer side), computed on first use."""
+        return self.onset_m_s + self.influence.velocity(self.sigma)
 
     def perturbation(self, points_m: np.ndarray, method: str = "tree") -> np.ndarray:
         """Induced velocity (M, 3) of the panels at M field points (Eq. 5.10): by the treecode
@@ -94,7 +100,20 @@ class PanelSolver:
             sigma = scipy.linalg.lu_solve(self._lu, rhs, check_finite=False)
         else:
             sigma = rhs
-        return SourceSolution(mesh, sigma, onset, solution, onset + self.influence.velocity(sigma))
+        return SourceSolution(mesh, sigma, onset, solution, self.influence)
+
+    def response(self, field_matrix: np.ndarray, solution: str = "exact") -> np.ndarray:
+        """``F A^-1`` (M, N) for a field matrix ``F`` (M, N; a field quantity at M points per unit
+        strength of each panel) and the tangency matrix ``A`` (``exact``; the identity for ``explicit``):
+        the field of the solution for the right-hand side ``b = -n . V_onset`` is ``(F A^-1) b``, so a
+        new onset costs one (M, N) product (an adjoint solve, A^T X = F^T, once per field matrix)."""
+        if solution == "explicit":
+            return np.asarray(field_matrix, dtype=float)
+        if self._lu is None:
+            self._lu = scipy.linalg.lu_factor(self.influence.normal_matrix(), overwrite_a=True,
+                                              check_finite=False)
+        transposed = np.asarray(field_matrix, float).T
+        return scipy.linalg.lu_solve(self._lu, transposed, trans=1, check_finite=False).T
 
 
 def solve_sources(mesh: PanelMesh, onset_m_s: np.ndarray, solution: str = "exact") -> SourceSolution:

@@ -1,11 +1,12 @@
 """The rotor wake's downwash on the fuselage fed back into the rotor inflow (Goulos 2012, sec. 5.2.2).
 
 For one trimmed condition (body velocities u, v, w and the rotor's induced inflow distribution), the
-wake's onset on the panels under it (:mod:`.wake`) is solved on the body (one back-substitution of
-the factorised panel matrix) and its perturbation at the level-1 / level-3 rotor grid is added, as a
-fixed inflow term, to the free-stream interference of :class:`.level1.Level1Interference`. A trim
-that uses it is a second pass: the wake of the first pass's trim (free-stream interference only)
-feeds the second (``benchmarks/fuselage_trim_effect.py --wake``).
+wake's onset on the panels under it (:mod:`.wake`) is solved on the body and its perturbation at the
+level-1 / level-3 rotor grid is added, as a fixed inflow term, to the free-stream interference of
+:class:`.level1.Level1Interference`. Solve and field are linear in the onset's right-hand side, so
+the grid caches their product once (:func:`wake_response`, G A^-1: the panels' exact / quadrupole
+influence at the grid points times the inverse tangency matrix) and a wake term is one product. The
+trims iterate it to a fixed point (:mod:`.wake_fixed_point`, :mod:`.wake_trims`).
 """
 
 from __future__ import annotations
@@ -32,6 +33,17 @@ def wake_transport_disc(base: Level1Interference, u_m_s: float, v_m_s: float, w_
     return d / np.linalg.norm(d)
 
 
+def wake_response(base: Level1Interference) -> np.ndarray:
+    """(n_points, N): the downward (shaft z) perturbation at the grid points per unit right-hand side
+    ``-n . V_onset`` of each panel, ``G A^-1`` (:meth:`.solve.PanelSolver.response`), computed once per
+    grid and cached on it: a wake term is then one matrix-vector product (no solve, no field sum)."""
+    cached = getattr(base, "_wake_response", None)
+    if cached is None:
+        cached = base.flow.solver.response(base.field_z, base.flow.solution)
+        base._wake_response = cached
+    return cached
+
+
 def wake_inflow_ratio(base: Level1Interference, u_m_s: float, v_m_s: float, w_m_s: float,
                       inflow: DiscInflow, tip_speed_m_s: float, development: str = "momentum") -> np.ndarray:
     """Inflow ratio (n_radial, n_azimuth), positive down, that the wake-on-body adds at the grid."""
@@ -41,9 +53,8 @@ def wake_inflow_ratio(base: Level1Interference, u_m_s: float, v_m_s: float, w_m_
                        wake_transport_disc(base, u_m_s, v_m_s, w_m_s, inflow.v0_m_s), development)
     if not np.any(onset):
         return np.zeros(base.shape)
-    solution = flow.solver.solve(onset, flow.solution)
-    v_shaft = solution.perturbation(base.points_m) @ base.geometry_to_shaft.T
-    return (v_shaft[:, 2] / tip_speed_m_s).reshape(base.shape)
+    rhs = -np.einsum("ij,ij->i", onset, flow.mesh.normal)
+    return (wake_response(base) @ rhs / tip_speed_m_s).reshape(base.shape)
 
 
 class WakeCoupledInterference:

@@ -86,8 +86,10 @@ def level1_wake_trim(aircraft, grid, c, solve, raw_outputs) -> WakeFixedPoint:
 def level1_wake_raw(aircraft, grid, c, solve, raw_outputs) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """:func:`level1_wake_trim` at every point of ``c``: the raw outputs and where both the trim and
     the wake iteration converged."""
-    fixed = [level1_wake_trim(aircraft, grid, c.take(np.array([i])), solve, raw_outputs)
-             for i in range(c.weight.size)]
+    n = max(np.size(getattr(c, f.name)) for f in dataclasses.fields(c))
+    c = dataclasses.replace(c, **{f.name: np.broadcast_to(np.asarray(getattr(c, f.name)), (n,))
+                                  for f in dataclasses.fields(c)})     # one value of each per condition
+    fixed = [level1_wake_trim(aircraft, grid, c.take(np.array([i])), solve, raw_outputs) for i in range(n)]
     raw = {k: np.concatenate([f.raw[k] for f in fixed]) for k in fixed[0].raw} if fixed else {}
     converged = np.array([bool(f.raw["converged"][0]) and f.converged for f in fixed], dtype=bool)
     raw.pop("converged", None)

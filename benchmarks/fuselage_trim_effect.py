@@ -8,8 +8,9 @@ With ``--wake [--development disc|momentum]`` a third column per cell: a second 
 grid also carries the rotor downwash on the body (simulators/rotorcraft/fuselage/wake_coupling.py),
 computed from the first pass's trim (its uniform induced inflow, attitude and wake skew).
 
-Run from the repository root: ``python benchmarks/fuselage_trim_effect.py [--flap-modes N] [--wake]``
-(default: the aircraft file's level-3 options).
+Run from the repository root: ``python benchmarks/fuselage_trim_effect.py [--flap-modes N] [--inflow
+uniform|peters_he] [--peters-he-harmonics N] [--peters-he-max-power P] [--wake]`` (default: the
+aircraft file's level-3 options).
 """
 
 from __future__ import annotations
@@ -84,14 +85,20 @@ def trims_with_wake(aircraft, first: dict[str, np.ndarray], development: str,
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--flap-modes", type=int, default=None)
+    parser.add_argument("--inflow", choices=("uniform", "peters_he"), default=None)
+    parser.add_argument("--peters-he-harmonics", type=int, default=None)
+    parser.add_argument("--peters-he-max-power", type=int, default=None)
     parser.add_argument("--wake", action="store_true", help="add the rotor downwash on the body (2nd pass)")
     parser.add_argument("--development", choices=("disc", "momentum"), default="momentum")
     args = parser.parse_args()
     aircraft = select_models(load_aircraft(ROOT / "studies/aircraft/bo105.yaml"),
                              ModelChoice(rotor_model="level3"))
-    if args.flap_modes is not None:
-        aircraft = dataclasses.replace(aircraft, rotor_level3=dataclasses.replace(
-            aircraft.rotor_level3, flap_modes=args.flap_modes))
+    options = {k: v for k, v in (("flap_modes", args.flap_modes), ("inflow", args.inflow),
+                                 ("peters_he_harmonics", args.peters_he_harmonics),
+                                 ("peters_he_max_power", args.peters_he_max_power)) if v is not None}
+    if options:
+        aircraft = dataclasses.replace(aircraft, rotor_level3=dataclasses.replace(aircraft.rotor_level3,
+                                                                                  **options))
     geometry = ROOT / "studies/aircraft/bo105-fuselage.yaml"
     on = select_models(aircraft, ModelChoice(fuselage_interference=True, fuselage_geometry_file=geometry))
     start = time.process_time()

@@ -91,3 +91,35 @@ def test_level1_trim_with_fuselage_interference_follows_the_thesis_trends(geomet
     assert np.all(np.abs(on["power_required_W"] / off["power_required_W"] - 1.0) < 0.02)
     assert np.all(np.abs(np.degrees(on["collective_rad"] - off["collective_rad"])) < 0.2)
     assert np.all(np.abs(np.degrees(on["cyclic_longitudinal_rad"] - off["cyclic_longitudinal_rad"])) < 0.1)
+
+
+def test_cosine_cyclic_increment_is_the_flapping_moment_balance_of_the_inflow_harmonic(geometry):
+    """Issue 14 (b): the trimmed theta_1c increment is what cancels the once-per-rev cosine flapping
+    moment of the fuselage inflow: with the element lift ~ U_T^2 theta - U_T U_P and U_T ~ r, the flap
+    moment of Delta theta_1c cos psi cancels that of lambda_1c(r) cos psi when Delta theta_1c =
+    int r^2 lambda_1c dr / int r^3 dr (root cut-out to tip). Agreement says the field reaches the
+    blades in the right frame, sign and size; the size of the percentage change is then the field's
+    first cosine harmonic over the baseline theta_1c (docs/fuselage.md)."""
+    import dataclasses
+
+    from simulators.rotorcraft.aircraft import load_aircraft
+    from simulators.rotorcraft.fuselage.wake_trims import body_wind
+    from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
+    from simulators.rotorcraft.rotor.level1.trim import trim_conditions
+
+    aircraft = load_aircraft(ROOT / "studies/aircraft/bo105.yaml")
+    grid = rotor_grid(aircraft.main_rotor, n_radial=12, n_azimuth=36)
+    fus = Level1Interference(geometry, grid.r, grid.psi)
+    mu = np.array([0.15, 0.25, 0.36])
+    vt = aircraft.main_rotor.tip_speed_m_s
+    zero = np.zeros(mu.size)
+    args = (aircraft, np.full(mu.size, 2200.0), mu * vt, zero, zero, zero, zero, np.full(mu.size, np.inf))
+    off = trim_conditions(*args, grid=grid)
+    on = trim_conditions(*args, grid=dataclasses.replace(grid, fuselage=fus))
+    for i in range(mu.size):
+        wind = body_wind(mu[i] * vt, 0.0, on["pitch_rad"][i], 0.0)
+        lam = fus.lambda_extra(*wind, vt)[0]                                  # (n_r, n_psi)
+        lam_1c = 2.0 * (lam * np.cos(grid.psi)).mean(axis=1)
+        estimate = np.trapezoid(grid.r**2 * lam_1c, grid.r) / np.trapezoid(grid.r**3, grid.r)
+        increment = on["cyclic_lateral_rad"][i] - off["cyclic_lateral_rad"][i]
+        assert increment == pytest.approx(estimate, rel=0.08)

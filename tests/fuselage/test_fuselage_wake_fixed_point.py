@@ -105,7 +105,7 @@ def test_level1_fixed_point_is_self_consistent_and_lowers_hover_power(aircraft_p
                          float(raw["trim_roll_rad"][0]))
         again = wake_inflow_ratio(grid.fuselage, *wind, level1_inflow(wake, raw),
                                   wake.main_rotor.tip_speed_m_s, "momentum")
-        assert np.max(np.abs(again - fixed.wake_term)) < TOLERANCE
+        assert np.max(np.abs(again - fixed.wake_term[0])) < TOLERANCE
         assert np.abs(fixed.wake_term).max() > 100 * TOLERANCE       # the wake term is not negligible
     # trim_conditions flies the wake when the geometry's rotor_wake is on (the level-1 deck the same)
     zero = np.zeros(1)
@@ -122,7 +122,8 @@ def test_level1_fixed_point_is_self_consistent_and_lowers_hover_power(aircraft_p
     # the mechanism: the body's up-wash over it (negative inflow term where the blades pass over the
     # tail, psi = 0, and the nose, psi = 180 deg), not a change of the mean induced inflow
     n_psi = grid.psi.size
-    assert hover.wake_term[:, 0].mean() < 0.0 and hover.wake_term[:, n_psi // 2].mean() < 0.0
+    term = hover.wake_term[0]                                        # (n_r, n_psi) of the one condition
+    assert term[:, 0].mean() < 0.0 and term[:, n_psi // 2].mean() < 0.0
 
 
 def test_the_switch_enters_the_deck_key_and_bad_values_are_errors(aircraft_pair, small_geometry_file,

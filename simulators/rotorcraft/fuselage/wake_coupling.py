@@ -15,7 +15,7 @@ import numpy as np
 
 from simulators.rotorcraft.fuselage.frames import DISC_TO_HUB
 from simulators.rotorcraft.fuselage.level1 import Level1Interference
-from simulators.rotorcraft.fuselage.wake import DiscInflow, wake_onset
+from simulators.rotorcraft.fuselage.wake import DiscInflow, development_factor, wake_onset
 
 
 def disc_to_geometry(base: Level1Interference) -> np.ndarray:
@@ -55,6 +55,31 @@ def wake_inflow_ratio(base: Level1Interference, u_m_s: float, v_m_s: float, w_m_
         return np.zeros(base.shape)
     rhs = -np.einsum("ij,ij->i", onset, flow.mesh.normal)
     return (wake_response(base) @ rhs / tip_speed_m_s).reshape(base.shape)
+
+
+def wake_inflow_ratios(base: Level1Interference, u_m_s, v_m_s, w_m_s, v0_m_s, kx, ky, tip_speed_m_s: float,
+                       development: str = "momentum") -> np.ndarray:
+    """:func:`wake_inflow_ratio` of K conditions at once (arrays (K,): body velocities and a linear
+    inflow v0 (1 + kx x/R + ky y/R) each, :class:`.wake.DiscInflow`): (K, n_radial, n_azimuth). A
+    condition whose wake leaves the disc upwards (steep descent) gets no wake on the body."""
+    flow = base.flow
+    rot = disc_to_geometry(base)
+    radius = flow.radius_m
+    wind = np.stack(np.broadcast_arrays(*(np.asarray(a, float) for a in (u_m_s, -np.asarray(v_m_s), w_m_s))),
+                    axis=-1) @ rot                                              # (K, 3) disc axes
+    v0, kx, ky = np.broadcast_arrays(*(np.asarray(a, float) for a in (v0_m_s, kx, ky)))
+    d = wind - np.stack([0.0 * v0, 0.0 * v0, v0], axis=-1)
+    d = d / np.linalg.norm(d, axis=-1, keepdims=True)
+    down = d[:, 2] < 0.0
+    local = (flow.mesh.centroid_m - flow.hub_m) @ rot                             # (P, 3) disc axes
+    t = local[None, :, 2] / np.where(down, d[:, 2], -1.0)[:, None]               # > 0 below the disc
+    x = local[None, :, 0] - t * d[:, :1]
+    y = local[None, :, 1] - t * d[:, 1:2]
+    hit = down[:, None] & (t > 0.0) & (x * x + y * y <= radius * radius)
+    factor = development_factor(-local[:, 2], radius, development)               # (P,)
+    speed = np.where(hit, v0[:, None] * (1.0 + (kx[:, None] * x + ky[:, None] * y) / radius) * factor, 0.0)
+    rhs = speed * (flow.mesh.normal @ rot[:, 2])[None, :]                         # -n . (-speed n_disc)
+    return (rhs @ wake_response(base).T / tip_speed_m_s).reshape((-1,) + base.shape)
 
 
 class WakeCoupledInterference:

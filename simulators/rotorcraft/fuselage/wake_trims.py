@@ -20,12 +20,15 @@ cycle. Switched on by the geometry's ``rotor_wake`` (:func:`wake_on`; aircraft f
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 
 from simulators.rotorcraft.fuselage.wake import DiscInflow, TabulatedDiscInflow
-from simulators.rotorcraft.fuselage.wake_coupling import WakeCoupledInterference, wake_inflow_ratio
+from simulators.rotorcraft.fuselage.wake_coupling import (
+    WakeCoupledInterference,
+    wake_inflow_ratio,
+    wake_inflow_ratios,
+)
 from simulators.rotorcraft.fuselage.wake_fixed_point import WakeFixedPoint, WakeState, iterate_wake
 
 PSI_TABLE = np.linspace(0.0, 2.0 * np.pi, 72, endpoint=False)
@@ -38,27 +41,42 @@ def wake_on(aircraft) -> bool:
     return bool(aircraft.fuselage_interference) and g is not None and g.rotor_wake != "off"
 
 
-def body_wind(airspeed_m_s: float, climb_m_s: float, pitch_rad: float, roll_rad: float):
+def body_wind(airspeed_m_s, climb_m_s, pitch_rad, roll_rad):
     """Body-axis velocity (u forward, v starboard, w down) of level flight at the trimmed attitude (the
-    same as level 3's ``free_flight_balance.body_flow``)."""
-    cth, sth = math.cos(pitch_rad), math.sin(pitch_rad)
+    same as level 3's ``free_flight_balance.body_flow``); scalars or arrays."""
+    cth, sth = np.cos(pitch_rad), np.sin(pitch_rad)
     vert = sth * airspeed_m_s - cth * climb_m_s
-    return cth * airspeed_m_s + sth * climb_m_s, math.sin(roll_rad) * vert, math.cos(roll_rad) * vert
+    return cth * airspeed_m_s + sth * climb_m_s, np.sin(roll_rad) * vert, np.cos(roll_rad) * vert
 
 
 def _wind(c, raw: dict[str, np.ndarray]):
-    return body_wind(float(c.airspeed[0]), float(c.climb[0]), float(raw["pitch_rad"][0]),
-                     float(raw["trim_roll_rad"][0]))
+    return body_wind(np.asarray(c.airspeed, float), np.asarray(c.climb, float), raw["pitch_rad"],
+                     raw["trim_roll_rad"])
 
 
 def level1_inflow(aircraft, raw: dict[str, np.ndarray]) -> DiscInflow:
-    """The level-1 trim's induced inflow over the disc: uniform, or Drees' with the trim's mu, lambda."""
+    """The level-1 trim's induced inflow over the disc (first condition of ``raw``): uniform, or
+    Drees' with the trim's mu, lambda."""
     mr = aircraft.main_rotor
-    lam_i = float(raw["induced_inflow_ratio"][0])
+    v0, kx, ky = level1_inflow_coefficients(aircraft, raw)
+    return DiscInflow(float(v0[0]), mr.radius_m, float(kx[0]), float(ky[0]))
+
+
+def level1_inflow_coefficients(aircraft, raw: dict[str, np.ndarray]):
+    """(v0 m/s, kx, ky) arrays of the level-1 trims' inflow: uniform, or Drees' (``inflow: drees``)."""
+    from simulators.rotorcraft.rotor.level1.inflow import drees_coefficients
+
+    v0 = np.asarray(raw["induced_inflow_ratio"], float) * aircraft.main_rotor.tip_speed_m_s
     if aircraft.inflow.model != "drees":
-        return DiscInflow(lam_i * mr.tip_speed_m_s, mr.radius_m)
-    mu, lam = float(raw["advance_ratio"][0]), float(raw["inflow_ratio"][0])
-    return DiscInflow.drees(lam_i, mu, lam, mr.tip_speed_m_s, mr.radius_m)
+        return v0, np.zeros_like(v0), np.zeros_like(v0)
+    kx, ky = drees_coefficients(raw["advance_ratio"], raw["inflow_ratio"])
+    return v0, np.broadcast_to(kx, v0.shape), np.broadcast_to(ky, v0.shape)
+
+
+def _broadcast(c):
+    n = max(np.size(getattr(c, f.name)) for f in dataclasses.fields(c) if getattr(c, f.name) is not None)
+    return dataclasses.replace(c, **{f.name: np.broadcast_to(np.asarray(getattr(c, f.name)), (n,))
+                                     for f in dataclasses.fields(c) if f.name != "fuselage_lambda"})
 
 
 def _with_term(grid, base, term):
@@ -66,33 +84,32 @@ def _with_term(grid, base, term):
 
 
 def level1_wake_trim(aircraft, grid, c, solve, raw_outputs) -> WakeFixedPoint:
-    """Level-1 trim of the one-point physical condition ``c`` on ``grid`` (its ``fuselage``: the
-    free-stream interference) with the wake at its fixed point; ``solve`` and ``raw_outputs`` are
-    level 1's (``raw`` gains ``converged``, 1.0 where the last trim converged)."""
+    """Level-1 trims of the physical conditions ``c`` (level 1's ``Condition``) on ``grid`` (its
+    ``fuselage``: the free-stream interference) with the wake at its fixed point, all conditions in
+    one batched trim per pass (the wake terms ride on the condition, ``Condition.fuselage_lambda``);
+    ``solve`` and ``raw_outputs`` are level 1's. ``raw`` gains ``converged`` (1.0 where the last trim
+    converged); the tolerance holds for every condition."""
     base, vt = grid.fuselage, aircraft.main_rotor.tip_speed_m_s
     development = aircraft.fuselage_geometry.rotor_wake
+    c = _broadcast(c)
 
     def trim_pass(term):
-        g = _with_term(grid, base, term)
-        x, converged, _ = solve(aircraft, c, grid=g)
-        raw = raw_outputs(aircraft, g, x, c)
+        cc = c if term is None else dataclasses.replace(c, fuselage_lambda=term)
+        x, converged, _ = solve(aircraft, cc, grid=grid)
+        raw = raw_outputs(aircraft, grid, x, cc)
         raw["converged"] = converged.astype(float)
-        inflow = level1_inflow(aircraft, raw)
-        return WakeState(raw, wake_inflow_ratio(base, *_wind(c, raw), inflow, vt, development))
+        v0, kx, ky = level1_inflow_coefficients(aircraft, raw)
+        return WakeState(raw, wake_inflow_ratios(base, *_wind(c, raw), v0, kx, ky, vt, development))
 
     return iterate_wake(trim_pass)
 
 
 def level1_wake_raw(aircraft, grid, c, solve, raw_outputs) -> tuple[dict[str, np.ndarray], np.ndarray]:
-    """:func:`level1_wake_trim` at every point of ``c``: the raw outputs and where both the trim and
-    the wake iteration converged."""
-    n = max(np.size(getattr(c, f.name)) for f in dataclasses.fields(c))
-    c = dataclasses.replace(c, **{f.name: np.broadcast_to(np.asarray(getattr(c, f.name)), (n,))
-                                  for f in dataclasses.fields(c)})     # one value of each per condition
-    fixed = [level1_wake_trim(aircraft, grid, c.take(np.array([i])), solve, raw_outputs) for i in range(n)]
-    raw = {k: np.concatenate([f.raw[k] for f in fixed]) for k in fixed[0].raw} if fixed else {}
-    converged = np.array([bool(f.raw["converged"][0]) and f.converged for f in fixed], dtype=bool)
-    raw.pop("converged", None)
+    """:func:`level1_wake_trim`: the raw outputs and where both the trim and the wake iteration
+    converged."""
+    fixed = level1_wake_trim(aircraft, grid, c, solve, raw_outputs)
+    raw = dict(fixed.raw)
+    converged = (raw.pop("converged") == 1.0) & fixed.converged
     return raw, converged
 
 
@@ -122,7 +139,8 @@ def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw) -> Wak
             inflow = peters_he_inflow(aircraft, rotor.model, states, float(c.ground[0]))
         else:
             inflow = DiscInflow(float(raw["induced_inflow_ratio"][0]) * vt, aircraft.main_rotor.radius_m)
-        return WakeState(raw, wake_inflow_ratio(base, *_wind(c, raw), inflow, vt, development))
+        wind = [float(np.ravel(a)[0]) for a in _wind(c, raw)]
+        return WakeState(raw, wake_inflow_ratio(base, *wind, inflow, vt, development))
 
     return iterate_wake(trim_pass)
 

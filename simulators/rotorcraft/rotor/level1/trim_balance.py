@@ -30,12 +30,16 @@ class Condition:
     climb: np.ndarray
     weight: np.ndarray           # apparent weight n m g
     ground: np.ndarray           # ground-effect inflow factor (1 = out of ground effect)
+    # (N, n_r, n_psi) inflow added per condition: the rotor wake on the fuselage (fuselage/wake_trims.py)
+    fuselage_lambda: np.ndarray | None = None
 
     def take(self, index) -> Condition:
-        return Condition(*(getattr(self, f)[index] for f in self.__dataclass_fields__))
+        return Condition(*(None if (v := getattr(self, f)) is None else v[index]
+                           for f in self.__dataclass_fields__))
 
     def repeat(self, times: int) -> Condition:
-        return Condition(*(np.repeat(getattr(self, f), times) for f in self.__dataclass_fields__))
+        return Condition(*(None if (v := getattr(self, f)) is None else np.repeat(v, times, axis=0)
+                           for f in self.__dataclass_fields__))
 
 
 @dataclass(frozen=True)
@@ -75,6 +79,8 @@ def balance(aircraft: Aircraft, grid: RotorGrid, x: np.ndarray, c: Condition, *,
     u, v, w = flow.u, flow.v, flow.w
     mu_x, mu_y, mu_z = flow.mu_x, flow.mu_y, flow.mu_z
     extra = None if grid.fuselage is None else grid.fuselage.lambda_extra(u, v, w, vt)  # fuselage inflow
+    if c.fuselage_lambda is not None:
+        extra = c.fuselage_lambda if extra is None else extra + c.fuselage_lambda
     loads = main_rotor_loads(mr, grid, theta0=th0, theta1c=th1c, theta1s=th1s, beta0=b0, beta1c=b1c,
                              beta1s=b1s, lambda_i=lam_i, mu_x=mu_x, mu_y=mu_y, mu_z=mu_z,
                              density_kg_m3=c.density, speed_of_sound_m_s=c.sound,

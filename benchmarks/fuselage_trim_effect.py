@@ -4,9 +4,9 @@ sea level, level flight, advance ratio 0-0.36, without and with the inflow of th
 ``studies/aircraft/bo105-fuselage.yaml`` (scaled to the rotor radius, as the thesis uses ROBIN for the
 Bo105). Prints a markdown table (power, collective, both cyclics, pitch, flapping) and the CPU time.
 
-With ``--wake [--development disc|momentum]`` a third column per cell: a second trim pass whose rotor
-grid also carries the rotor downwash on the body (simulators/rotorcraft/fuselage/wake_coupling.py),
-computed from the first pass's trim (its uniform induced inflow, attitude and wake skew).
+With ``--wake [--development disc|momentum]`` a third column per cell: the trims with the rotor
+downwash on the body iterated to its fixed point (``rotor_wake``; simulators/rotorcraft/fuselage/
+wake_trims.py: the trim's attitude, skew and inflow distribution, Peters-He with ``inflow: peters_he``).
 
 Run from the repository root: ``python benchmarks/fuselage_trim_effect.py [--flap-modes N] [--inflow
 uniform|peters_he] [--peters-he-harmonics N] [--peters-he-max-power P] [--wake]`` (default: the
@@ -27,12 +27,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from simulators.rotorcraft.aircraft import load_aircraft  # noqa: E402
-from simulators.rotorcraft.fuselage.wake import DiscInflow  # noqa: E402
-from simulators.rotorcraft.fuselage.wake_coupling import WakeCoupledInterference, wake_inflow_ratio  # noqa: E402
 from simulators.rotorcraft.model_selection import ModelChoice, select_models  # noqa: E402
-from simulators.rotorcraft.rotor.level1 import trim as level1  # noqa: E402
-from simulators.rotorcraft.rotor.level3.aircraft_rotor import aircraft_rotor  # noqa: E402
-from simulators.rotorcraft.rotor.level3.direct_trims import level3_trim_conditions, trim_nodes  # noqa: E402
+from simulators.rotorcraft.rotor.level3.direct_trims import level3_trim_conditions  # noqa: E402
 
 MU = np.array([0.0, 0.05, 0.10, 0.15, 0.20, 0.25, 0.30, 0.36])
 ROWS = (("power_required_W", "power (kW)", 1e-3, "{:.1f}"),
@@ -51,35 +47,6 @@ def trims(aircraft, mass_kg: float = 2200.0) -> dict[str, np.ndarray]:
     zero = np.zeros(n)
     return level3_trim_conditions(aircraft, np.full(n, mass_kg), speed, zero, zero, zero, zero,
                                   np.full(n, np.inf))
-
-
-def trims_with_wake(aircraft, first: dict[str, np.ndarray], development: str,
-                    mass_kg: float = 2200.0) -> dict[str, np.ndarray]:
-    """Second pass: each condition trimmed with the wake term of the first pass's trim added."""
-    n = MU.size
-    mr = aircraft.main_rotor
-    speed = MU * mr.tip_speed_m_s
-    zero = np.zeros(n)
-    args = [np.full(n, mass_kg), speed, zero, zero, zero, zero, np.full(n, np.inf)]
-    c, reason = level1.physical_condition(aircraft, *args)
-    rotor = aircraft_rotor(aircraft)
-    base = rotor.grid.fuselage
-    rows, errors = [], []
-    for i in range(n):
-        pitch = first["pitch_rad"][i]
-        u, w = speed[i] * np.cos(pitch), speed[i] * np.sin(pitch)   # level flight, body axes
-        inflow = DiscInflow(first["induced_inflow_ratio"][i] * mr.tip_speed_m_s, mr.radius_m)
-        term = wake_inflow_ratio(base, u, 0.0, w, inflow, mr.tip_speed_m_s, development)
-        grid = dataclasses.replace(rotor.grid, fuselage=WakeCoupledInterference(base, term))
-        raw, _, err = trim_nodes(aircraft, dataclasses.replace(rotor, grid=grid), c.take(np.array([i])))
-        rows.append(raw)
-        errors += err
-    raw = {k: np.concatenate([np.atleast_1d(r[k]) for r in rows]) for k in rows[0]}
-    reason = reason.copy()
-    for i, text in enumerate(errors):
-        if text and reason[i] == "":
-            reason[i] = f"level-3 trim did not converge ({text})"
-    return level1.finish(aircraft, raw, reason, np.ones(n, dtype=bool), args[4], np.zeros(n))
 
 
 def main() -> None:
@@ -104,7 +71,7 @@ def main() -> None:
     start = time.process_time()
     outs = [trims(aircraft), trims(on)]
     if args.wake:
-        outs.append(trims_with_wake(on, outs[1], args.development))
+        outs.append(trims(select_models(on, ModelChoice(fuselage_wake=args.development))))
     cpu = time.process_time() - start
     labels = "without / with" + (f" / with + wake ({args.development})" if args.wake else "")
     print(f"level-3 options: {aircraft.rotor_level3}; {len(outs) * MU.size} trims in {cpu:.1f} s CPU")

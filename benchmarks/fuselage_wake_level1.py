@@ -3,7 +3,8 @@ level-1 trim of ``studies/aircraft/bo105.yaml`` with the ROBIN body of ``bo105-f
 sea level, level flight, 12 x 36 blade elements, advance ratio 0-0.36), for the aircraft file's uniform
 momentum inflow and for Drees' linear inflow (``inflow: drees``): the wake on the body is fed with the
 trimmed rotor's own distribution. Per advance ratio: theta_1c without / with (free stream on the body)
-/ with + wake (second pass fed by the first pass's trim), power and collective, and the CPU time.
+/ with + wake (iterated with the trim to its fixed point, fuselage/wake_trims.py), power and
+collective, and the CPU time.
 
 Run from the repository root: ``python benchmarks/fuselage_wake_level1.py [--development disc|momentum]``.
 """
@@ -22,9 +23,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from simulators.rotorcraft.aircraft import load_aircraft  # noqa: E402
-from simulators.rotorcraft.fuselage.wake import DiscInflow  # noqa: E402
-from simulators.rotorcraft.fuselage.wake_coupling import WakeCoupledInterference, wake_inflow_ratio  # noqa: E402
+from simulators.rotorcraft.fuselage.wake_trims import level1_wake_raw  # noqa: E402
 from simulators.rotorcraft.model_selection import ModelChoice, select_models  # noqa: E402
+from simulators.rotorcraft.rotor.level1 import trim as level1  # noqa: E402
 from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid  # noqa: E402
 from simulators.rotorcraft.rotor.level1.trim import trim_conditions  # noqa: E402
 
@@ -39,28 +40,15 @@ def trims(aircraft, grid, speed: np.ndarray) -> dict[str, np.ndarray]:
                            grid=grid)
 
 
-def disc_inflow(aircraft, first: dict[str, np.ndarray], i: int, speed: float) -> DiscInflow:
-    """The first pass's induced inflow at condition i: uniform, or Drees' with that trim's mu, lambda."""
-    mr = aircraft.main_rotor
-    lam_i = float(first["induced_inflow_ratio"][i])
-    if aircraft.inflow.model != "drees":
-        return DiscInflow(lam_i * mr.tip_speed_m_s, mr.radius_m)
-    disc_incidence = float(first["pitch_rad"][i]) - mr.shaft_tilt_rad      # nose up +
-    mu = speed * np.cos(disc_incidence) / mr.tip_speed_m_s
-    lam = lam_i - speed * np.sin(disc_incidence) / mr.tip_speed_m_s
-    return DiscInflow.drees(lam_i, mu, lam, mr.tip_speed_m_s, mr.radius_m)
-
-
-def trims_with_wake(aircraft, grid, speed: np.ndarray, first: dict[str, np.ndarray], development: str):
-    rows = []
-    for i, v in enumerate(speed):
-        pitch = float(first["pitch_rad"][i])
-        term = wake_inflow_ratio(grid.fuselage, v * np.cos(pitch), 0.0, v * np.sin(pitch),
-                                 disc_inflow(aircraft, first, i, v), aircraft.main_rotor.tip_speed_m_s,
-                                 development)
-        wake_grid = dataclasses.replace(grid, fuselage=WakeCoupledInterference(grid.fuselage, term))
-        rows.append(trims(aircraft, wake_grid, np.array([v])))
-    return {k: np.concatenate([np.atleast_1d(r[k]) for r in rows]) for k in rows[0]}
+def trims_with_wake(aircraft, grid, speed: np.ndarray, development: str):
+    """The trims with the rotor wake on the body at its fixed point (fuselage/wake_trims.py)."""
+    n = speed.size
+    zero = np.zeros(n)
+    wake = select_models(aircraft, ModelChoice(fuselage_wake=development))
+    c, reason = level1.physical_condition(wake, np.full(n, MASS_KG), speed, zero, zero, zero, zero,
+                                          np.full(n, np.inf))
+    raw, converged = level1_wake_raw(wake, grid, c, level1.solve, level1.raw_outputs)
+    return level1.finish(wake, raw, reason, converged, zero, zero)
 
 
 def main() -> None:
@@ -79,7 +67,7 @@ def main() -> None:
         outs = [trims(aircraft, aircraft_grid(aircraft, 12, 36), speed)]
         grid = aircraft_grid(on, 12, 36)
         outs.append(trims(on, grid, speed))
-        outs.append(trims_with_wake(on, grid, speed, outs[1], args.development))
+        outs.append(trims_with_wake(on, grid, speed, args.development))
         cpu = time.process_time() - start
         for key, name, scale, fmt in (("power_required_W", "power (kW)", 1e-3, "{:.1f}"),
                                       ("collective_rad", "collective (deg)", 180 / np.pi, "{:.2f}"),

@@ -181,3 +181,16 @@ def test_level3_peters_he_distribution_feeds_the_wake_and_converges(small_geomet
     # hover, Peters-He: the body's blockage lowers the power a little (thesis: nearly unchanged)
     change = fixed.raw["main_rotor_power_W"][0] / raw["main_rotor_power_W"][0] - 1.0
     assert -0.03 < change < 0.0
+
+
+def test_study_trim_refuses_the_wake_with_the_level3_rotor_in_one_line():
+    import subprocess
+    import sys
+
+    argv = ["trim", "studies/aircraft/bo105.yaml", "--mass-kg", "2200", "--airspeed-kt", "20", "--rotor",
+            "level3", "--fuselage-interference", "on", "--fuselage-geometry",
+            "studies/aircraft/bo105-fuselage.yaml", "--fuselage-wake", "momentum"]
+    proc = subprocess.run([sys.executable, "-m", "workflows", *argv], cwd=ROOT, capture_output=True,
+                          text=True, timeout=240)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 2 and len(lines) == 1 and "--fuselage-wake" in lines[0], proc.stderr

@@ -203,6 +203,10 @@ def run(args: argparse.Namespace) -> int:
     if stations is not None and rotor != "level3":
         raise InputError(None, "--loads", "the level-3 rotor (--rotor level3)", got=f"--rotor {rotor}")
     loads = None
+    wake = aircraft.fuselage_geometry.rotor_wake if aircraft.fuselage_interference else "off"
+    if rotor == "level3" and wake != "off":  # its loads come from one free-flight trim (trim_outputs.py)
+        raise InputError(None, "--fuselage-wake", "off with --rotor level3 (study trim flies the rotor wake "
+                         "on the fuselage with the level-1 rotor; missions and decks with both)", got=wake)
     if rotor == "level3":
         out, loads = trim_level3.power_required(aircraft, args, speeds_kt * KT_TO_M_S, stations)
     else:
@@ -212,7 +216,7 @@ def run(args: argparse.Namespace) -> int:
     fields = _FIELDS + (trim_level3.FLAP_FIELDS if rotor == "level3" else ())
     rows = _rows(out, _fuel_flow(aircraft, out, speeds_kt * KT_TO_M_S, args), speeds_kt, fields)
     header = {"aircraft": aircraft.name, "rotor_model": rotor,
-              "fuselage_interference": aircraft.fuselage_interference,
+              "fuselage_interference": aircraft.fuselage_interference, "fuselage_wake": wake,
               "fuel_flow": "engine model (direct solve)",
               "mass_kg": args.mass_kg, "altitude_ft": args.altitude_ft,
               "climb_fpm": args.climb_fpm, "bank_deg": args.bank_deg, "isa_dev_K": args.isa_dev_K,

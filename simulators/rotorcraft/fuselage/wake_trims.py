@@ -1,0 +1,157 @@
+"""Trims with the rotor wake on the fuselage iterated to a fixed point (:mod:`.wake_fixed_point`;
+Goulos 2012 sec. 5.2.2), for the level-1 and the level-3 rotor, one flight condition at a time.
+
+Each pass trims the condition with the rotor grid's fuselage inflow (:class:`.level1.Level1Interference`)
+plus the wake term of the previous pass (:class:`.wake_coupling.WakeCoupledInterference`), then computes
+the wake term of its own trim: the body velocity from the trimmed attitude, the wake transported with
+the relative wind plus the induced velocity, and the rotor's induced inflow distribution over the disc
+(:class:`.wake.DiscInflow` or :class:`.wake.TabulatedDiscInflow`):
+
+- level 1: uniform momentum inflow, or Drees' linear inflow with the aircraft file's ``inflow: drees``;
+- level 3 with ``inflow: peters_he``: the Peters-He wake's inflow (ground factor included) at the trim's
+  final inflow states over the disc (one instant of the periodic solution: the b/rev oscillation of
+  the states is not averaged); with ``inflow: uniform`` the uniform momentum inflow.
+
+The rotor's own trim functions are passed in (level 1's ``solve`` and ``raw_outputs``, level 3's
+``trim_physical`` and ``level1_style_raw``), so the rotor packages call this module without an import
+cycle. Switched on by the geometry's ``rotor_wake`` (:func:`wake_on`; aircraft file, study, command).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from simulators.rotorcraft.fuselage.wake import DiscInflow, TabulatedDiscInflow
+from simulators.rotorcraft.fuselage.wake_coupling import (
+    WakeCoupledInterference,
+    wake_inflow_ratio,
+    wake_inflow_ratios,
+)
+from simulators.rotorcraft.fuselage.wake_fixed_point import WakeFixedPoint, WakeState, iterate_wake
+
+PSI_TABLE = np.linspace(0.0, 2.0 * np.pi, 72, endpoint=False)
+R_TABLE = np.linspace(0.0, 1.0, 21)
+
+
+def wake_on(aircraft) -> bool:
+    """True when the aircraft flies with the fuselage interference and the rotor wake on the body."""
+    g = aircraft.fuselage_geometry
+    return bool(aircraft.fuselage_interference) and g is not None and g.rotor_wake != "off"
+
+
+def body_wind(airspeed_m_s, climb_m_s, pitch_rad, roll_rad):
+    """Body-axis velocity (u forward, v starboard, w down) of level flight at the trimmed attitude (the
+    same as level 3's ``free_flight_balance.body_flow``); scalars or arrays."""
+    cth, sth = np.cos(pitch_rad), np.sin(pitch_rad)
+    vert = sth * airspeed_m_s - cth * climb_m_s
+    return cth * airspeed_m_s + sth * climb_m_s, np.sin(roll_rad) * vert, np.cos(roll_rad) * vert
+
+
+def _wind(c, raw: dict[str, np.ndarray]):
+    return body_wind(np.asarray(c.airspeed, float), np.asarray(c.climb, float), raw["pitch_rad"],
+                     raw["trim_roll_rad"])
+
+
+def level1_inflow(aircraft, raw: dict[str, np.ndarray]) -> DiscInflow:
+    """The level-1 trim's induced inflow over the disc (first condition of ``raw``): uniform, or
+    Drees' with the trim's mu, lambda."""
+    mr = aircraft.main_rotor
+    v0, kx, ky = level1_inflow_coefficients(aircraft, raw)
+    return DiscInflow(float(v0[0]), mr.radius_m, float(kx[0]), float(ky[0]))
+
+
+def level1_inflow_coefficients(aircraft, raw: dict[str, np.ndarray]):
+    """(v0 m/s, kx, ky) arrays of the level-1 trims' inflow: uniform, or Drees' (``inflow: drees``)."""
+    from simulators.rotorcraft.rotor.level1.inflow import drees_coefficients
+
+    v0 = np.asarray(raw["induced_inflow_ratio"], float) * aircraft.main_rotor.tip_speed_m_s
+    if aircraft.inflow.model != "drees":
+        return v0, np.zeros_like(v0), np.zeros_like(v0)
+    kx, ky = drees_coefficients(raw["advance_ratio"], raw["inflow_ratio"])
+    return v0, np.broadcast_to(kx, v0.shape), np.broadcast_to(ky, v0.shape)
+
+
+def _broadcast(c):
+    n = max(np.size(getattr(c, f.name)) for f in dataclasses.fields(c) if getattr(c, f.name) is not None)
+    return dataclasses.replace(c, **{f.name: np.broadcast_to(np.asarray(getattr(c, f.name)), (n,))
+                                     for f in dataclasses.fields(c) if f.name != "fuselage_lambda"})
+
+
+def _with_term(grid, base, term):
+    return grid if term is None else dataclasses.replace(grid, fuselage=WakeCoupledInterference(base, term))
+
+
+def level1_wake_trim(aircraft, grid, c, solve, raw_outputs) -> WakeFixedPoint:
+    """Level-1 trims of the physical conditions ``c`` (level 1's ``Condition``) on ``grid`` (its
+    ``fuselage``: the free-stream interference) with the wake at its fixed point, all conditions in
+    one batched trim per pass (the wake terms ride on the condition, ``Condition.fuselage_lambda``);
+    ``solve`` and ``raw_outputs`` are level 1's. ``raw`` gains ``converged`` (1.0 where the last trim
+    converged); the tolerance holds for every condition."""
+    base, vt = grid.fuselage, aircraft.main_rotor.tip_speed_m_s
+    development = aircraft.fuselage_geometry.rotor_wake
+    c = _broadcast(c)
+
+    def trim_pass(term):
+        cc = c if term is None else dataclasses.replace(c, fuselage_lambda=term)
+        x, converged, _ = solve(aircraft, cc, grid=grid)
+        raw = raw_outputs(aircraft, grid, x, cc)
+        raw["converged"] = converged.astype(float)
+        v0, kx, ky = level1_inflow_coefficients(aircraft, raw)
+        return WakeState(raw, wake_inflow_ratios(base, *_wind(c, raw), v0, kx, ky, vt, development))
+
+    return iterate_wake(trim_pass)
+
+
+def level1_wake_raw(aircraft, grid, c, solve, raw_outputs) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """:func:`level1_wake_trim`: the raw outputs and where both the trim and the wake iteration
+    converged."""
+    fixed = level1_wake_trim(aircraft, grid, c, solve, raw_outputs)
+    raw = dict(fixed.raw)
+    converged = (raw.pop("converged") == 1.0) & fixed.converged
+    return raw, converged
+
+
+def peters_he_inflow(aircraft, model, states: np.ndarray, ground: float) -> TabulatedDiscInflow:
+    """The Peters-He induced velocity over the disc at the inflow ``states`` (main-rotor states, then
+    the tail rotor's) of a level-3 free-flight solution."""
+    mr = aircraft.main_rotor
+    lam = ground * model.wake.inflow(np.asarray(states, float)[:-1], R_TABLE, PSI_TABLE)   # n_psi x n_r
+    return TabulatedDiscInflow(R_TABLE * mr.radius_m, PSI_TABLE, lam.T * mr.tip_speed_m_s)
+
+
+def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw) -> WakeFixedPoint:
+    """Level-3 free-flight trim of the one-point condition ``c`` with ``rotor`` (level 3's
+    ``AircraftRotor``; its grid carries the free-stream interference) and the wake at its fixed point;
+    each pass starts from the previous pass's trim. Raises what ``trim_physical`` raises."""
+    base, vt = rotor.grid.fuselage, aircraft.main_rotor.tip_speed_m_s
+    development = aircraft.fuselage_geometry.rotor_wake
+    start: list[np.ndarray | None] = [None]
+
+    def trim_pass(term):
+        grid = _with_term(rotor.grid, base, term)
+        sol = trim_physical(aircraft, rotor.model, c, grid, steps_per_rev=rotor.steps_per_rev, start=start[0])
+        start[0] = sol.x
+        raw = level1_style_raw(aircraft, sol, c, grid)
+        states = sol.evaluation.inflow_states
+        if getattr(rotor.model, "wake", None) is not None and states is not None:
+            inflow = peters_he_inflow(aircraft, rotor.model, states, float(c.ground[0]))
+        else:
+            inflow = DiscInflow(float(raw["induced_inflow_ratio"][0]) * vt, aircraft.main_rotor.radius_m)
+        wind = [float(np.ravel(a)[0]) for a in _wind(c, raw)]
+        return WakeState(raw, wake_inflow_ratio(base, *wind, inflow, vt, development))
+
+    return iterate_wake(trim_pass)
+
+
+
+def level3_wake_raw(aircraft, rotor, c, trim_physical, level1_style_raw, error=RuntimeError
+                    ) -> dict[str, np.ndarray]:
+    """The raw outputs of :func:`level3_wake_trim`; raises ``error`` (level 3's ``TrimError``, the
+    class ``trim_physical`` raises) when the wake iteration does not converge."""
+    fixed = level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw)
+    if not fixed.converged:
+        raise error(f"the rotor wake on the fuselage did not converge in {fixed.passes} passes "
+                    f"(last change {fixed.change:.2g})")
+    return fixed.raw

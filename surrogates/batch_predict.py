@@ -5,19 +5,16 @@ scipy's RBF interpolator evaluates its kernel point by point; on 131 072 points 
 x 14 variables that takes minutes. Both means are sums of kernels of the distance to the training
 designs, which one matrix product gives for a whole chunk:
 
-- Kriging with the squared-exponential correlation (SMT ``KRG`` and ``KPLS``): the predictor is
-  y = mu_y + s_y [f(x) beta + r(x) gamma], r_i(x) = exp(-sum_l theta*_l (x_l - x_il)^2) in SMT's
-  normalised inputs (Sacks et al. 1989); for KPLS, theta*_l = sum_k theta_k w_lk^2 with the PLS weights
-  w (Bouhlel et al. 2016), which is what SMT's componentwise distance of a unit step along l returns;
+- Kriging with the squared-exponential correlation (SMT ``KRG`` and ``KPLS``): the surface's own
+  ``predict`` is already such a batch product (:mod:`surrogates.kriging_predictor`, tested against
+  SMT's ``predict_values``), used as it is;
 - RBF (scipy ``RBFInterpolator``, no neighbours): y = sum_i c_i phi(eps |x - x_i|) + p(x) a.
 
-|a - b|^2 = |a|^2 + |b|^2 - 2 a.b gives the squared distances by BLAS. Each fast predictor is checked
+|a - b|^2 = |a|^2 + |b|^2 - 2 a.b gives the squared distances by BLAS. The fast RBF mean is checked
 against the surface's own ``predict`` on a sample of points when it is built: agreement to 1e-8 of the
-output's spread, or, for an ill-conditioned surface (e.g. KPLS with correlation lengths far beyond the
-box: weights gamma ~ 1e14 that cancel), to twice the spread of the surface's own ``predict`` between
-point-by-point and batch evaluation of the same points (its round-off: SMT's mean of the police fuel
-surface differs by 0.45 kg between the two, the fast mean from the batch by 0.055 kg), never beyond
-1e-3 of the spread (:func:`agrees`). A surface of another kind, or one that does not agree, is evaluated
+output's spread, or, for an ill-conditioned surface, to twice the spread of the surface's own
+``predict`` between point-by-point and batch evaluation of the same points (its round-off), never
+beyond 1e-3 of the spread (:func:`agrees`). A surface of another kind, or one that does not agree, is evaluated
 by its own ``predict`` in chunks (:attr:`BatchPredictor.slow` names those; :attr:`BatchPredictor.round_off`
 the surfaces accepted at their round-off, with the two figures).
 """
@@ -56,33 +53,6 @@ def _cubic(r: np.ndarray) -> np.ndarray:
 
 #: kernels written with products instead of ``**`` (numpy's float power is several times slower)
 _FAST_KERNELS = {"cubic": _cubic, "linear": np.negative}
-
-
-def kriging_mean(surface: KrigingSurface) -> Callable[[np.ndarray], np.ndarray] | None:
-    """The fast Kriging mean of a single-output squared-exponential surface, else ``None``."""
-    models = getattr(surface, "models_", None)
-    if not models or len(models) != 1 or np.ndim(surface.y_) != 1:
-        return None
-    m = models[0]
-    if m.options["corr"] != "squar_exp" or not getattr(m, "is_continuous", True):
-        return None
-    d = m.X_norma.shape[1]
-    theta = np.asarray(m.optimal_theta, dtype=float).ravel()
-    unit = np.asarray(m._componentwise_distance(np.eye(d)), dtype=float)  # (d, n_theta)
-    root = np.sqrt(unit @ theta)
-    train = m.X_norma * root
-    beta, gamma = m.optimal_par["beta"], np.asarray(m.optimal_par["gamma"]).ravel()
-    regression = m._regression_types[m.options["poly"]]
-    y_mean, y_std = float(np.ravel(m.y_mean)[0]), float(np.ravel(m.y_std)[0])
-
-    def predict(X: np.ndarray) -> np.ndarray:
-        xs = (to_unit(X, surface.lower_, surface.upper_) - m.X_offset) / m.X_scale
-        r = _sq_distances(xs * root, train)
-        np.negative(r, out=r)
-        np.exp(r, out=r)
-        return y_mean + y_std * (np.ravel(regression(xs) @ beta) + r @ gamma)
-
-    return predict
 
 
 def rbf_mean(surface: RBFSurface) -> Callable[[np.ndarray], np.ndarray] | None:
@@ -129,8 +99,6 @@ def _own_spread(surface, probe: np.ndarray, batch: np.ndarray) -> float:
 
 
 def _fast(surface) -> Callable[[np.ndarray], np.ndarray] | None:
-    if isinstance(surface, KrigingSurface):
-        return kriging_mean(surface)
     if isinstance(surface, RBFSurface):
         return rbf_mean(surface)
     return None
@@ -156,6 +124,9 @@ class BatchPredictor:
         self._predict: dict[str, Callable[[np.ndarray], np.ndarray]] = {}
         slow = []
         for name, surface in self.surfaces.surfaces_.items():
+            if isinstance(surface, KrigingSurface) and surface.batch_predicted:
+                self._predict[name] = lambda X, s=surface: np.asarray(s.predict(X), dtype=float).ravel()
+                continue
             fast = _fast(surface)
             if fast is not None:
                 exact = np.asarray(surface.predict(probe), dtype=float).ravel()

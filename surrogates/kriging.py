@@ -36,6 +36,7 @@ from __future__ import annotations
 import numpy as np
 
 from surrogates.kriging_loo import loo_closed_form
+from surrogates.kriging_predictor import kriging_predictor
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
 from surrogates.threads import training_threads
@@ -136,6 +137,7 @@ class KrigingSurface(Surface):
         """Take the trained SMT models and their nuggets, one per output column, as this surface's
         fit (training data already set): the learned attributes and the warnings."""
         self.models_ = [model for model, _ in trained]
+        self.predictors_ = [kriging_predictor(model) for model in self.models_]
         self.nugget_ = [float(nugget) for _, nugget in trained]
         self.theta_ = [np.asarray(model.optimal_theta, dtype=float).tolist() for model in self.models_]
         self.warnings_ = [
@@ -157,6 +159,7 @@ class KrigingSurface(Surface):
             self._rebuilt(y2[:, j], theta, nugget)
             for j, (theta, nugget) in enumerate(zip(self.theta_, self.nugget_, strict=True))
         ]
+        self.predictors_ = [kriging_predictor(model) for model in self.models_]
 
     def _rebuilt(self, y: np.ndarray, theta: list[float], nugget: float):
         """The SMT model at exactly the stored ``theta`` and ``nugget``: SMT's ``NoOp`` starts from
@@ -255,10 +258,33 @@ class KrigingSurface(Surface):
                 value = current * 1e3
 
     def predict(self, X: np.ndarray) -> np.ndarray:
-        """Kriging mean at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``."""
+        """Kriging mean at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``. SMT's
+        predictor, evaluated for the whole batch by :mod:`surrogates.kriging_predictor` (squared-
+        exponential correlation; SMT's ``predict_values`` for other correlations)."""
         u = to_unit(X, self.lower_, self.upper_)
-        cols = [m.predict_values(u).ravel() for m in self.models_]
+        cols = [
+            p.values(u) if p is not None else m.predict_values(u).ravel()
+            for p, m in zip(self.predictors_, self.models_, strict=True)
+        ]
         return cols[0] if self.y_.ndim == 1 else np.column_stack(cols)
+
+    @property
+    def batch_predicted(self) -> bool:
+        """Whether every output column is predicted by :mod:`surrogates.kriging_predictor`."""
+        return all(p is not None for p in self.predictors_)
+
+    def predict_gradient(self, X: np.ndarray) -> np.ndarray:
+        """d mean / d design at designs ``X`` (n, d) of a single-output surface: (n, d), in output
+        units per design unit (SMT's ``predict_derivatives`` through the unit-cube scaling)."""
+        if self.y_.ndim != 1:
+            raise ValueError("predict_gradient is for a single-output surface")
+        u = to_unit(X, self.lower_, self.upper_)
+        p, m = self.predictors_[0], self.models_[0]
+        if p is not None:
+            du = p.gradients(u)
+        else:
+            du = np.column_stack([m.predict_derivatives(u, k).ravel() for k in range(u.shape[1])])
+        return du / (self.upper_ - self.lower_)
 
     def loo_predictions(self, *, max_points: int | None = None, seed: int = 0) -> np.ndarray:
         """Leave-one-out predictions at every training point with the trained hyper-parameters fixed,

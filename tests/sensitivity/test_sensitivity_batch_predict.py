@@ -1,6 +1,7 @@
-"""The fast surface means used for Sobol' samples reproduce the surfaces' own predictions (SMT's
-Kriging / KPLS mean, scipy's RBF interpolant) to round-off; other kinds are evaluated by their own
-predict and named."""
+"""The fast surface means used for Sobol' samples reproduce the surfaces' own predictions (scipy's RBF
+interpolant; Kriging / KPLS surfaces predict by batch themselves, tests/search/
+test_search_kriging_predictor.py) to round-off; other kinds are evaluated by their own predict and
+named."""
 
 from __future__ import annotations
 
@@ -42,32 +43,3 @@ def test_round_off_rule_accepts_only_what_the_surface_itself_cannot_resolve():
     assert agrees(1e-6, 1e-6, 1.0)                # within twice the surface's own round-off
     assert not agrees(3e-6, 1e-6, 1.0)
     assert not agrees(2e-3, 5e-3, 1.0)            # never beyond 1e-3 of the spread
-
-
-def test_ill_conditioned_kpls_batch_mean_stays_within_its_own_round_off():
-    """KPLS with correlation lengths far beyond the box (theta 1e-3; SMT's optimiser chose 3e-4 and 8e-6
-    for the police fuel surface): the Kriging weights are ~1e8 and cancel, so SMT's own mean differs
-    between point-by-point and batch evaluation (here by ~1e-7 of the spread, machine-dependent); the
-    fast mean is accepted at that level."""
-    d = 6
-    rng = np.random.default_rng(2)
-    lower, upper = np.zeros(d), np.ones(d)
-    X = rng.random((200, d))
-    y = 100.0 + 40.0 * X[:, 0] + 5.0 * X[:, 1] ** 2 + X[:, 2] * X[:, 3]
-    surfaces = SurfaceSet(methods={"f": "kpls"}, lower=lower, upper=upper,
-                          options={"kpls": {"hyper_opt": "NoOp", "theta0": [1e-3]}}).fit(X, {"f": y})
-    predict = BatchPredictor(surfaces, lower, upper)
-    model = surfaces.surfaces_["f"].models_[0]
-    assert np.abs(np.asarray(model.optimal_par["gamma"])).max() > 1e8   # the case is ill-conditioned
-    P = rng.random((300, d))
-    surface = surfaces.surfaces_["f"]
-    exact = np.ravel(surface.predict(P))
-    own = np.abs(np.array([surface.predict(P[i : i + 1])[0] for i in range(50)]) - exact[:50]).max()
-    deviation = np.abs(predict(P)["f"] - exact).max()
-    # which path is taken depends on this machine's round-off (the rule itself is tested above): on
-    # either path the values are the surface's own to its round-off, never beyond 1e-3 of the spread
-    if "f" in predict.slow:
-        assert deviation <= 4.0 * own + 1e-12 * np.abs(exact).max()
-    else:
-        assert deviation <= max(1e-8 * np.abs(exact).max(), 4.0 * own, 1e-12)
-    assert deviation <= 1e-3 * np.ptp(exact)

@@ -26,6 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from surrogates.threads import prediction_threads
+
 #: designs per block of one matrix product (the (block x n_train) exponents: 8192 x 600 = 39 MB)
 BLOCK = 8192
 
@@ -65,10 +67,11 @@ class KrigingPredictor:
         """Predictions (m,) at SMT inputs ``u`` (m, d) (the unit cube of the surface)."""
         xs = self._standard(u)
         out = np.empty(len(xs))
-        for i in range(0, len(xs), BLOCK):
-            block = xs[i : i + BLOCK]
-            trend = np.ravel(self.regression(block) @ self.beta)
-            out[i : i + BLOCK] = self.y_mean + self.y_std * (trend + self._correlations(block) @ self.gamma)
+        with prediction_threads():
+            for i in range(0, len(xs), BLOCK):
+                block = xs[i : i + BLOCK]
+                trend = np.ravel(self.regression(block) @ self.beta)
+                out[i : i + BLOCK] = self.y_mean + self.y_std * (trend + self._correlations(block) @ self.gamma)
         return out
 
     def gradients(self, u: np.ndarray) -> np.ndarray:
@@ -80,13 +83,14 @@ class KrigingPredictor:
         out = np.empty(xs.shape)
         theta_star = self.root**2
         trend = self.beta[1:] if self.poly == "linear" else np.zeros(xs.shape[1])
-        for i in range(0, len(xs), BLOCK):
-            block = xs[i : i + BLOCK]
-            weighted = self._correlations(block) * self.gamma  # r_i gamma_i (m, n)
-            z = block - self.centre
-            # sum_i r_i gamma_i (x*_l - X*_il), both centred
-            moment = z * weighted.sum(axis=1)[:, None] - weighted @ self.centred
-            out[i : i + BLOCK] = self.y_std * (trend - 2.0 * theta_star * moment) / self.scale
+        with prediction_threads():
+            for i in range(0, len(xs), BLOCK):
+                block = xs[i : i + BLOCK]
+                weighted = self._correlations(block) * self.gamma  # r_i gamma_i (m, n)
+                z = block - self.centre
+                # sum_i r_i gamma_i (x*_l - X*_il), both centred
+                moment = z * weighted.sum(axis=1)[:, None] - weighted @ self.centred
+                out[i : i + BLOCK] = self.y_std * (trend - 2.0 * theta_star * moment) / self.scale
         return out
 
 

@@ -24,3 +24,36 @@ def training_threads():
 
     with threadpool_limits(limits=FIT_BLAS_THREADS, user_api="blas"):
         yield
+
+
+_BLAS_LIBRARIES: list | None = None
+
+
+def _blas_libraries() -> list:
+    """threadpoolctl's controllers of the loaded BLAS libraries (found once, when first needed)."""
+    global _BLAS_LIBRARIES
+    if _BLAS_LIBRARIES is None:
+        from threadpoolctl import ThreadpoolController
+
+        _BLAS_LIBRARIES = list(ThreadpoolController().select(user_api="blas").lib_controllers)
+    return _BLAS_LIBRARIES
+
+
+@contextmanager
+def prediction_threads():
+    """BLAS held to one thread inside the block, for the surfaces' batch predictions
+    (:mod:`surrogates.kriging_predictor`): the same rounding wherever a prediction runs, and no
+    threads started for products of a few hundred designs (under load on two cores, two BLAS threads
+    made a police SAE search 9x slower). threadpoolctl's library controllers are set directly
+    (about 10 us; its ``threadpool_limits`` context costs 350 us, as much as a batch's arithmetic)."""
+    libraries = _blas_libraries()
+    before = [lib.get_num_threads() for lib in libraries]
+    try:
+        for lib, n in zip(libraries, before, strict=True):
+            if n != 1:
+                lib.set_num_threads(1)
+        yield
+    finally:
+        for lib, n in zip(libraries, before, strict=True):
+            if n != 1:
+                lib.set_num_threads(n)

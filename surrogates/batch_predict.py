@@ -14,8 +14,9 @@ designs, which one matrix product gives for a whole chunk:
 against the surface's own ``predict`` on a sample of points when it is built: agreement to 1e-8 of the
 output's spread, or, for an ill-conditioned surface, to twice the spread of the surface's own
 ``predict`` between point-by-point and batch evaluation of the same points (its round-off), never
-beyond 1e-3 of the spread (:func:`agrees`). A surface of another kind, or one that does not agree, is evaluated
-by its own ``predict`` in chunks (:attr:`BatchPredictor.slow` names those; :attr:`BatchPredictor.round_off`
+beyond 1e-3 of the spread (:func:`agrees`). A surface of another kind, or one that does not agree, is
+evaluated by its own ``predict`` in chunks (:attr:`BatchPredictor.slow` names those;
+:attr:`BatchPredictor.round_off`
 the surfaces accepted at their round-off, with the two figures).
 """
 

@@ -71,7 +71,8 @@ class KrigingPredictor:
             for i in range(0, len(xs), BLOCK):
                 block = xs[i : i + BLOCK]
                 trend = np.ravel(self.regression(block) @ self.beta)
-                out[i : i + BLOCK] = self.y_mean + self.y_std * (trend + self._correlations(block) @ self.gamma)
+                kriged = self._correlations(block) @ self.gamma
+                out[i : i + BLOCK] = self.y_mean + self.y_std * (trend + kriged)
         return out
 
     def gradients(self, u: np.ndarray) -> np.ndarray:

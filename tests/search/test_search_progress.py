@@ -1,5 +1,6 @@
-"""Progress bars of the search phases (issue 16): the optimise step's trust regions and polish, the
-pareto step's NBI subproblems, refinement rounds and point sweeps each show a bar (on stderr, as the
+"""Progress bars of the search phases (issue 16): the optimise step's first surface search (SAE
+generations and SLSQP polishes), trust regions and polish, the pareto step's NBI subproblems, NSGA-II
+generations, refinement rounds and point sweeps each show a bar (on stderr, as the
 DOE's), and showing them changes no figure of the run."""
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ STUDY = two_objective_study('zdt-progress', """\
      refine: {budget: 2, polish_budget: 2}}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 5, verify: 5,
      restarts: 0, refine: {budget: 3, per_round: all, max_error_pct: 1.0e-6, point_sweeps: 1}}
+  - {name: ga_front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 4, verify: 2,
+     method: nsga2, nsga2: {population: 12, generations: 7, seed: 2}}
 """)
 
 
@@ -34,8 +37,9 @@ def run(tmp_path, name, progress: bool):
 def figures(summary) -> np.ndarray:
     s = summary["steps"]
     values = [*s["f2_opt"]["design"].values(), *s["f2_opt"]["simulated"].values()]
-    for p in s["front"]["points"]:
-        values += [*p["design"].values(), *(p.get("simulated") or {}).values()]
+    for front in ("front", "ga_front"):
+        for p in s[front]["points"]:
+            values += [*p["design"].values(), *(p.get("simulated") or {}).values()]
     return np.array(values, dtype=float)
 
 
@@ -50,6 +54,9 @@ def test_every_search_phase_shows_a_bar_and_the_figures_are_unchanged(tmp_path, 
     assert shown["steps"]["front"]["refinement"]["point_simulations"] > 0   # the sweeps ran
     assert "zdt-progress:front:point sweeps" in err
     assert "zdt-progress:f2_opt:trust regions" in err and "zdt-progress:f2_opt:polish" in err
+    assert "zdt-progress:f2_opt:search" in err and "generation" in err   # the first surface search
+    assert "zdt-progress:ga_front:nsga2" in err and "7/7 [" in err        # one unit per NSGA-II generation
+    assert len(shown["steps"]["ga_front"]["points"]) == 4
     np.testing.assert_array_equal(figures(shown), figures(quiet))
 
 

@@ -4,6 +4,7 @@ it is feasible and no worse."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,13 +39,19 @@ class HybridResult:
 
 
 def hybrid_minimize(problem: Problem, *, sae: SAE | None = None, sqp_tol: float = 1e-4,
-                    x0: np.ndarray | None = None) -> HybridResult:
+                    x0: np.ndarray | None = None,
+                    progress: Callable[[int], object] | None = None) -> HybridResult:
     """SAE then SLSQP on the single objective of ``problem``. With SAE restarts, the best design of
-    every restart is polished and the best polished design is kept."""
+    every restart is polished and the best polished design is kept. ``progress(1)``: after every SAE
+    generation and every SLSQP polish (a progress bar; the search is the same without it)."""
     sae = sae or SAE()
-    first = sae.minimize(problem, x0=x0)
+    first = sae.minimize(problem, x0=x0, progress=progress)
     starts = first.run_best or [first.x]
-    polished = [slsqp(problem, x, tol=sqp_tol) for x in starts]
+    polished = []
+    for x in starts:
+        polished.append(slsqp(problem, x, tol=sqp_tol))
+        if progress is not None:
+            progress(1)
     feasible = [p for p in polished if p.feasible]
     second = min(feasible or polished, key=lambda p: p.f)
     take_second = second.feasible and (not first.feasible or second.f <= first.f)

@@ -6,10 +6,12 @@ by farthest-point sampling in normalised objectives (the two ends first), and re
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from pymoo.algorithms.moo.nsga2 import NSGA2
+from pymoo.core.callback import Callback
 from pymoo.core.problem import Problem as PymooProblem
 from pymoo.optimize import minimize
 
@@ -50,11 +52,25 @@ def thin(F: np.ndarray, n: int) -> list[int]:
     return chosen
 
 
-def nsga2_front(problem: Problem, n_points: int, settings: NSGA2Settings = NSGA2Settings()) -> NBIResult:
-    """The NSGA-II front of ``problem`` thinned to ``n_points`` (module docstring)."""
+class _Generations(Callback):
+    """pymoo's per-generation callback: ``done(1)`` after every generation (a progress bar)."""
+
+    def __init__(self, done: Callable[[int], object]) -> None:
+        super().__init__()
+        self.done = done
+
+    def notify(self, algorithm) -> None:
+        self.done(1)
+
+
+def nsga2_front(problem: Problem, n_points: int, settings: NSGA2Settings = NSGA2Settings(),
+                progress: Callable[[int], object] | None = None) -> NBIResult:
+    """The NSGA-II front of ``problem`` thinned to ``n_points`` (module docstring); ``progress(1)``
+    after every generation (``settings.generations`` in all)."""
     k = problem.evaluate(problem.from_unit(np.full((1, problem.n_var), 0.5)))[0].shape[1]
+    callback = _Generations(progress) if progress is not None else None
     res = minimize(_Wrapped(problem, k), NSGA2(pop_size=settings.population),
-                   ("n_gen", settings.generations), seed=settings.seed, verbose=False)
+                   ("n_gen", settings.generations), seed=settings.seed, verbose=False, callback=callback)
     X = np.atleast_2d(res.X) if res.X is not None else np.empty((0, problem.n_var))
     if not len(X):
         raise ValueError("NSGA-II found no feasible design")

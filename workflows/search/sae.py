@@ -20,6 +20,7 @@ found; it helps on strongly multimodal functions such as Rastrigin, where one ru
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -89,9 +90,10 @@ class SAE:
         self.restarts = restarts
         self.seed = seed
 
-    def minimize(self, problem: Problem, x0: np.ndarray | None = None) -> SAEResult:
+    def minimize(self, problem: Problem, x0: np.ndarray | None = None,
+                 progress: Callable[[int], object] | None = None) -> SAEResult:
         """Minimise the (single) objective of ``problem``. ``x0`` (design units), if given, joins the
-        first population."""
+        first population; ``progress(1)`` is called after every generation (a progress bar)."""
         rng = np.random.default_rng(self.seed)
         n = problem.n_var
         tau = 1.0 / np.sqrt(2.0 * n)
@@ -139,6 +141,8 @@ class SAE:
                 step = float(p_delta.mean())
                 history.append(SAEGeneration(run, gen, n_evals, best_f, float(p_f[0]), step))
                 n_gen_total += 1
+                if progress is not None:
+                    progress(1)
                 if step < self.tol:
                     run_converged = True
                     break

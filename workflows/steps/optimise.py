@@ -87,12 +87,15 @@ class OptimiseStep(Step):
         return parse_optimise_options(raw, where)
 
     # -------------------------------------------------------------------------------------------------
-    def _search(self, surfaces, ctx: StepContext, seed_offset: int = 0, box=None):
-        """Hybrid search on ``surfaces`` over the design space, or over ``box`` (lower, upper)."""
+    def _search(self, surfaces, ctx: StepContext, seed_offset: int = 0, box=None,
+                bar: Progress | None = None):
+        """Hybrid search on ``surfaces`` over the design space, or over ``box`` (lower, upper);
+        ``bar`` counts its SAE generations and SLSQP polishes."""
         o: OptimiseOptions = self.options
         lower, upper = box if box is not None else (ctx.space.lower, ctx.space.upper)
         problem = surface_problem(surfaces, lower, upper, [o.objective], [o.sense], o.search.constraints)
-        return hybrid_minimize(problem, sae=o.search.sae(seed_offset), sqp_tol=o.search.sqp_tol)
+        return hybrid_minimize(problem, sae=o.search.sae(seed_offset), sqp_tol=o.search.sqp_tol,
+                               progress=bar.advance if bar is not None else None)
 
     def _verify(self, ctx: StepContext, surfaces, x: np.ndarray, bar: Progress | None = None
                 ) -> dict[str, Any]:
@@ -370,7 +373,8 @@ class OptimiseStep(Step):
         if earlier := refit_steps(ctx, self.name, o):   # the first search sees the earlier simulations too
             surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name, own=False, also=earlier,
                                        min_nugget=krg_nuggets(surfaces, o.refine.nugget))
-        res = self._search(surfaces, ctx)
+        with ctx.progress(None, f"{self.name}:search", unit="generation") as bar:
+            res = self._search(surfaces, ctx, bar=bar)
         iterations = [self._verify(ctx, surfaces, res.x)]
         ctx.log(
             f"{self.name}: {o.objective} optimum predicted {iterations[-1]['predicted'][o.objective]:.6g}, "

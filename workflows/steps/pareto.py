@@ -240,7 +240,8 @@ class ParetoStep(Step):
             surfaces, ctx.space.lower, ctx.space.upper, o.objectives, o.senses, o.search.constraints
         )
         if o.method == "nsga2":
-            return nsga2_front(problem, o.points, o.nsga2)
+            with ctx.progress(o.nsga2.generations, f"{self.name}:nsga2", unit="generation") as bar:
+                return nsga2_front(problem, o.points, o.nsga2, progress=bar.advance)
         nbi = NBI(n_points=o.points, anchor_sae=o.search.sae())
         n_sub = len(lattice_for(len(o.objectives), o.points))
         bar = ctx.progress(n_sub, f"{self.name}:nbi", unit="subproblem")

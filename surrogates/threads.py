@@ -12,7 +12,6 @@ oversubscribe the cores.
 
 from __future__ import annotations
 
-import threading
 from contextlib import contextmanager
 
 FIT_BLAS_THREADS = 1
@@ -28,7 +27,6 @@ def training_threads():
 
 
 _BLAS_LIBRARIES: list | None = None
-_HELD = threading.local()  # inside a prediction_threads block already (this thread)
 
 
 def _blas_libraries() -> list:
@@ -46,26 +44,16 @@ def prediction_threads():
     """BLAS held to one thread inside the block, for the surfaces' batch predictions
     (:mod:`surrogates.kriging_predictor`): the same rounding wherever a prediction runs, and no
     threads started for products of a few hundred designs (under load on two cores, two BLAS threads
-    made a police SAE search 9x slower). threadpoolctl's library controllers are set directly (about
-    10 us; its ``threadpool_limits`` context costs 350 us, as much as a batch's arithmetic); inside
-    an outer block (a whole search, :mod:`workflows.search.hybrid`) nothing is set again."""
-    if getattr(_HELD, "depth", 0):
-        _HELD.depth += 1
-        try:
-            yield
-        finally:
-            _HELD.depth -= 1
-        return
+    made a police SAE search 9x slower). threadpoolctl's library controllers are set directly
+    (about 10 us; its ``threadpool_limits`` context costs 350 us, as much as a batch's arithmetic)."""
     libraries = _blas_libraries()
     before = [lib.get_num_threads() for lib in libraries]
-    _HELD.depth = 1
     try:
         for lib, n in zip(libraries, before, strict=True):
             if n != 1:
                 lib.set_num_threads(1)
         yield
     finally:
-        _HELD.depth = 0
         for lib, n in zip(libraries, before, strict=True):
             if n != 1:
                 lib.set_num_threads(n)

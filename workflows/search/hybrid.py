@@ -10,7 +10,6 @@ from typing import Any
 
 import numpy as np
 
-from surrogates.threads import prediction_threads
 from workflows.search.problem import Problem
 from workflows.search.sae import SAE, SAEResult
 from workflows.search.sqp import SQPResult, slsqp
@@ -45,11 +44,7 @@ def hybrid_minimize(problem: Problem, *, sae: SAE | None = None, sqp_tol: float 
     """SAE then SLSQP on the single objective of ``problem``. With SAE restarts, the best design of
     every restart is polished and the best polished design is kept. ``progress(1)``: after every SAE
     generation and every SLSQP polish (a progress bar; the search is the same without it)."""
-    with prediction_threads():  # one BLAS setting for the whole search, not per batch
-        return _hybrid(problem, sae or SAE(), sqp_tol, x0, progress)
-
-
-def _hybrid(problem: Problem, sae: SAE, sqp_tol: float, x0, progress) -> HybridResult:
+    sae = sae or SAE()
     first = sae.minimize(problem, x0=x0, progress=progress)
     starts = first.run_best or [first.x]
     polished = []

@@ -15,7 +15,6 @@ from pymoo.core.callback import Callback
 from pymoo.core.problem import Problem as PymooProblem
 from pymoo.optimize import minimize
 
-from surrogates.threads import prediction_threads
 from workflows.search.nbi import NBIPoint, NBIResult, mark_dominated_and_duplicates
 from workflows.search.problem import Problem
 
@@ -70,10 +69,8 @@ def nsga2_front(problem: Problem, n_points: int, settings: NSGA2Settings = NSGA2
     after every generation (``settings.generations`` in all)."""
     k = problem.evaluate(problem.from_unit(np.full((1, problem.n_var), 0.5)))[0].shape[1]
     callback = _Generations(progress) if progress is not None else None
-    with prediction_threads():  # one BLAS setting for the whole search, not per batch
-        res = minimize(_Wrapped(problem, k), NSGA2(pop_size=settings.population),
-                       ("n_gen", settings.generations), seed=settings.seed, verbose=False,
-                       callback=callback)
+    res = minimize(_Wrapped(problem, k), NSGA2(pop_size=settings.population),
+                   ("n_gen", settings.generations), seed=settings.seed, verbose=False, callback=callback)
     X = np.atleast_2d(res.X) if res.X is not None else np.empty((0, problem.n_var))
     if not len(X):
         raise ValueError("NSGA-II found no feasible design")

@@ -14,7 +14,6 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import minimize
 
-from surrogates.threads import prediction_threads
 from workflows.search.deadline import Deadline, DeadlineExceeded
 from workflows.search.problem import Problem, violation
 
@@ -71,15 +70,6 @@ class BatchedDifferences:
 def slsqp(problem: Problem, x0: np.ndarray, *, tol: float = 1e-4, max_iter: int = 200,
           feasibility_tol: float = 1e-6, max_restarts: int = 5,
           time_limit_s: float | None = None) -> SQPResult:
-    """:func:`_slsqp` with one BLAS setting for all its batch predictions
-    (:func:`surrogates.threads.prediction_threads`)."""
-    with prediction_threads():
-        return _slsqp(problem, x0, tol=tol, max_iter=max_iter, feasibility_tol=feasibility_tol,
-                      max_restarts=max_restarts, time_limit_s=time_limit_s)
-
-
-def _slsqp(problem: Problem, x0: np.ndarray, *, tol: float, max_iter: int, feasibility_tol: float,
-           max_restarts: int, time_limit_s: float | None) -> SQPResult:
     """Minimise the single objective of ``problem`` from ``x0`` (design units) with SLSQP.
 
     SLSQP's own test (change of the scaled objective below ``tol``) can stop on a slow step far from

@@ -9,6 +9,7 @@ naming the store, the row and the column, and the store is left as it is (docs/r
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from collections.abc import Mapping
@@ -24,18 +25,37 @@ def _where(directory: Path, key: Any, column: str) -> tuple[Path, str]:
 
 
 def json_column(directory: Path, key: Any, column: str, text: Any, *, numbers: bool) -> dict[str, Any]:
-    """The JSON object stored in ``column`` of the row ``key`` ({} for an empty ``outputs``)."""
+    """The JSON object stored in ``column`` of the row ``key`` ({} for an empty ``outputs``); a fresh
+    dict at every call (the parsed text is remembered: an optimise step's refits read the DOE's 601
+    rows again each round)."""
     if column == "outputs" and not text:
         return {}
-    expected = f"a JSON object{' of numbers' if numbers else ''} as the store writes it"
-    try:
-        value = json.loads(text) if isinstance(text, str | bytes) else text
-    except (json.JSONDecodeError, UnicodeDecodeError):
-        raise InputError(*_where(directory, key, column), expected, got=text) from None
+    # objects of numbers (design, outputs) hold nothing mutable: their parse is remembered
+    items = _parsed(text) if numbers and isinstance(text, str) else _checked(text, numbers)
+    if items is None:
+        expected = f"a JSON object{' of numbers' if numbers else ''} as the store writes it"
+        raise InputError(*_where(directory, key, column), expected, got=text)
+    return dict(items)
+
+
+@functools.lru_cache(maxsize=65536)
+def _parsed(text: str) -> tuple[tuple[str, Any], ...] | None:
+    """The (name, number) pairs of a JSON object text of numbers, or None if it is not one."""
+    return _checked(text, True)
+
+
+def _checked(value: Any, numbers: bool) -> tuple[tuple[str, Any], ...] | None:
+    """The (name, value) pairs of a JSON object (text, bytes or a mapping), or None if it is not one
+    (of numbers, with ``numbers``)."""
+    if isinstance(value, str | bytes):
+        try:
+            value = json.loads(value)
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            return None
     if not isinstance(value, Mapping) or (numbers and not all(
             isinstance(v, int | float) and not isinstance(v, bool) or v is None for v in value.values())):
-        raise InputError(*_where(directory, key, column), expected, got=text)
-    return dict(value)
+        return None
+    return tuple(value.items())
 
 
 def wall_time(directory: Path, key: Any, value: Any) -> float:

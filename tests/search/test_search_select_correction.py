@@ -15,6 +15,7 @@ import pytest
 from workflows.search.pareto_model import ParetoModel
 from workflows.search.selection import select_accepted_increase
 from workflows.search.selection_correction import correct_selection
+from workflows.steps.results.pareto import FrontPoint
 
 TOL = 1e-4 * 1.3          # the step's default accept_tol_pct 0.01 % of the limit
 
@@ -37,8 +38,8 @@ def _simulate(jump: float = 0.0, at: float = 0.2, log: list | None = None):
 
 def _front(xs, jump: float = 0.0, at: float = 0.2):
     sim = _simulate(jump, at)
-    return [{"index": i, "design": {"x": x}, "predicted": sim([x]), "simulated": sim([x]), "excluded": None}
-            for i, x in enumerate(xs)]
+    return [FrontPoint(index=i, design={"x": x}, predicted_objectives=sim([x]), predicted=sim([x]),
+                       verified=True, excluded=None, flag=None, simulated=sim([x])) for i, x in enumerate(xs)]
 
 
 def test_the_biased_model_misses_the_trade_and_the_secant_correction_meets_it():

@@ -19,6 +19,7 @@ from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.front_screen import screen_front
 from workflows.search.indicators import front_indicators, gd, hypervolume, igd
 from workflows.search.selection_guard import guard_selection
+from workflows.steps.results.pareto import FrontPoint
 from workflows.study import load_study
 
 STUDY = two_objective_study('zdt-trust', """\
@@ -63,7 +64,8 @@ def test_screen_drops_points_dominated_by_a_simulation():
 
 
 def test_guard_replaces_a_dominated_selection():
-    pts = [{"index": i, "simulated": {"f1": a, "f2": 1 - a}, "excluded": None, "design": {}, "predicted": {}}
+    pts = [FrontPoint(index=i, design={}, predicted_objectives={}, predicted={}, verified=True,
+                      excluded=None, flag=None, simulated={"f1": a, "f2": 1 - a})
            for i, a in enumerate(np.linspace(0, 1, 5))]
     g = guard_selection({"f1": 0.6, "f2": 0.6}, ["f1", "f2"], pts)     # dominated by (0.5, 0.5)
     assert g.dominated_by is not None and g.replacement == 2

@@ -19,12 +19,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from workflows.search.pareto_model import ParetoModel
 from workflows.search.selection import Selection, select_at_limit
+from workflows.search.selection_guard import FrontPoint
 
 MAX_EXTRA_SIMULATIONS = 3
 
@@ -74,7 +74,7 @@ def _next_limit(attempts: Sequence[Attempt], objective: str, limit: float) -> fl
 def correct_selection(model: ParetoModel, objective: int, limit: float, tol: float, first: Selection,
                       first_simulated: Mapping[str, float] | None,
                       simulate: Callable[[np.ndarray], Mapping[str, float] | None],
-                      front_points: Sequence[Mapping[str, Any]] = (),
+                      front_points: Sequence[FrontPoint] = (),
                       max_extra: int = MAX_EXTRA_SIMULATIONS) -> Correction:
     """:class:`Correction` of the model's ``first`` selection (limit ``limit`` on objective index
     ``objective``, met within ``tol`` in its units) whose simulation gave ``first_simulated``."""
@@ -97,15 +97,15 @@ def correct_selection(model: ParetoModel, objective: int, limit: float, tol: flo
 
 
 def best_within(model: ParetoModel, objective: int, limit: float, tol: float, attempts: tuple[Attempt, ...],
-                front_points: Sequence[Mapping[str, Any]]) -> Correction:
+                front_points: Sequence[FrontPoint]) -> Correction:
     """The best simulated design within the limit (least other objective) among the corrections
     (``attempts``; the model's own design, which missed, is among them) and the kept front points."""
     names = model.objectives
     name, other = names[objective], names[1 - objective]
     cands = [("correction", i, a.simulated) for i, a in enumerate(attempts) if a.value(name) is not None
              and other in a.simulated]
-    cands += [("front_point", p["index"], p["simulated"]) for p in front_points
-              if p.get("simulated") and p.get("excluded") is None and all(n in p["simulated"] for n in names)]
+    cands += [("front_point", p.index, p.simulated) for p in front_points
+              if p.simulated and p.excluded is None and all(n in p.simulated for n in names)]
     if not cands:
         return Correction("not_met", attempts, len(attempts) - 1, None, False,
                           "no simulated design to fall back on")

@@ -9,11 +9,20 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Protocol
 
 import numpy as np
 
 from workflows.search.front_screen import dominated_by
+
+
+class FrontPoint(Protocol):
+    """What the guard and the correction read of a front point (the pareto step's typed
+    ``FrontPoint``): its index, simulated outputs (None: not simulated) and why it is excluded."""
+
+    index: int
+    simulated: Mapping[str, float] | None
+    excluded: str | None
 
 
 @dataclass(frozen=True)
@@ -28,13 +37,12 @@ class GuardResult:
 
 
 def guard_selection(simulated: Mapping[str, float] | None, objectives: Sequence[str],
-                    front_points: Sequence[Mapping[str, Any]], objective: str | None = None,
+                    front_points: Sequence[FrontPoint], objective: str | None = None,
                     limit: float | None = None) -> GuardResult:
     """:class:`GuardResult` for the selection's ``simulated`` outputs against the kept, simulated
-    ``front_points`` (pareto step summary points); ``objective``/``limit``: an accepted increase."""
-    cands = [(p["index"], np.array([p["simulated"][n] for n in objectives])) for p in front_points
-             if p.get("simulated") and p.get("excluded") is None
-             and all(n in p["simulated"] for n in objectives)]
+    ``front_points`` (the pareto step's typed points); ``objective``/``limit``: an accepted increase."""
+    cands = [(p.index, np.array([p.simulated[n] for n in objectives])) for p in front_points
+             if p.simulated and p.excluded is None and all(n in p.simulated for n in objectives)]
     if not simulated or not cands or not all(n in simulated for n in objectives):
         return GuardResult(None, None, None)
     s = np.array([simulated[n] for n in objectives])

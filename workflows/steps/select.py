@@ -45,8 +45,8 @@ from workflows.search.verification import rsm_errors_pct, tradeoff_pct
 from workflows.steps.base import OptionContext, Step, StepContext
 from workflows.steps.pareto_model import load_pareto_model
 from workflows.steps.records import baseline_outputs, record_entry, simulated_outputs
-from workflows.steps.results.codec import from_entry, to_entry
-from workflows.steps.results.pareto import ParetoResult
+from workflows.steps.results.codec import from_entry
+from workflows.steps.results.pareto import FrontPoint, ParetoResult
 from workflows.steps.results.pareto_model import ParetoModelResult
 from workflows.steps.results.select import SelectResult
 from workflows.steps.select_options import (
@@ -76,11 +76,12 @@ class SelectStep(Step):
         )
 
 
-def front_points_of(ctx: StepContext, model_step: str | None) -> list[dict[str, Any]]:
-    """The summary points of the pareto step the Pareto model ``model_step`` was fitted on."""
+def front_points_of(ctx: StepContext, model_step: str | None) -> tuple[FrontPoint, ...]:
+    """The typed points of the pareto step the Pareto model ``model_step`` was fitted on (none when
+    ``model_step`` is None or that step has not run)."""
     model = ctx.result(model_step, ParetoModelResult) if model_step else None
     front = ctx.result(model.pareto, ParetoResult) if model is not None else None
-    return [to_entry(p) for p in front.points] if front is not None else []
+    return tuple(front.points) if front is not None else ()
 
 
 def _choose(model, request: SelectRequest, file: str | None, key: str) -> Selection:
@@ -128,9 +129,9 @@ def _meet_trade(ctx: StepContext, model, objective: str, sel: Selection, record,
              "front_point": c.front_point}
     ctx.log(f"{step}: {c.reason}")
     if c.front_point is not None:
-        point = next(p for p in front_points if p["index"] == c.front_point)
-        rec = ctx.evaluate(ctx.space.as_vector(point["design"])[None], step=step)[0]
-        return sel.s, point["design"], dict(point["predicted"]), rec, entry
+        point = next(p for p in front_points if p.index == c.front_point)
+        rec = ctx.evaluate(ctx.space.as_vector(point.design)[None], step=step)[0]
+        return sel.s, point.design, dict(point.predicted), rec, entry
     chosen = c.attempts[c.chosen].selection
     return chosen.s, ctx.space.as_dict(chosen.design), _predicted(model, chosen), records[c.chosen], entry
 
@@ -157,11 +158,11 @@ def perform_selection(
                             None if sel.limit is None else sel.limit + tol)
     model_choice = None
     if guard.replacement is not None:
-        point = next(p for p in front_points if p["index"] == guard.replacement)
+        point = next(p for p in front_points if p.index == guard.replacement)
         model_choice = {"design": design, "predicted": predicted, "simulated": simulated,
                         "record": record_entry(record)}
-        design, simulated = point["design"], point["simulated"]
-        predicted = dict(point["predicted"])
+        design, simulated = point.design, point.simulated
+        predicted = dict(point.predicted)
         record = ctx.evaluate(ctx.space.as_vector(design)[None], step=step)[0]
     met = None
     if request.objective is not None and simulated and sel.limit is not None:

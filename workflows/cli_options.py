@@ -119,7 +119,8 @@ def existing_campaign(args: argparse.Namespace, study: Study) -> Path:
 
 def writable_output(text: str, option: str, *, create_folder: bool = False) -> Path:
     """The path of an output file named by ``option``: its folder must exist (or, ``create_folder``, be
-    creatable) and be writable, and the path must not be a folder (checked before anything is computed;
+    creatable) and be writable (tried by opening it for appending; a file made by the try is removed),
+    and the path must not be a folder nor a broken link (checked before anything is computed;
     InputError naming the option)."""
     import os
 
@@ -137,4 +138,14 @@ def writable_output(text: str, option: str, *, create_folder: bool = False) -> P
         raise InputError(None, option, "a file in an existing folder", got=text)
     if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise InputError(None, option, "a writable file", got=text)
+    if path.is_symlink() and not path.exists():  # dangling, or a loop of links
+        raise InputError(None, option, "a writable file (this path is a broken symbolic link)", got=text)
+    existed = path.exists()
+    try:  # what os.access cannot tell: a kernel file system, a full disk, a quota
+        with open(path, "ab"):
+            pass
+    except OSError as error:
+        raise InputError(None, option, "a writable file", got=f"{text} ({error.strerror or error})") from None
+    if not existed:
+        path.unlink(missing_ok=True)
     return path

@@ -68,3 +68,15 @@ def read_summary(results_dir: str | Path) -> dict[str, Any]:
             if not isinstance(entry, Mapping):
                 raise InputError(path, f"{section}.{name}", f"a mapping ({_EXPECTED})", got=entry)
     return value
+
+
+def read_study_summary(results_dir: str | Path, study_name: str) -> dict[str, Any]:
+    """:func:`read_summary` for a command that reads what ``study run`` wrote for the study
+    ``study_name`` (status, report): a summary that another study wrote is an :class:`InputError`
+    (the ``--results`` folder is another study's, and reading its steps as this study's would mislead)."""
+    summary = read_summary(results_dir)
+    if summary and summary.get("study") != study_name:
+        raise InputError(Path(results_dir) / SUMMARY_NAME, "study",
+                         f"the summary of study {study_name!r} (this --results folder holds another "
+                         "study's campaign)", got=summary.get("study"))
+    return summary

@@ -62,6 +62,7 @@ def test_validate_and_status_run_no_user_code(tmp_path, write_study, capsys):
     """
     path = write_study(study)
     assert main(["validate", str(path)]) == 0, capsys.readouterr().err
+    (tmp_path / "r").mkdir()
     assert main(["status", str(path), "--results", str(tmp_path / "r")]) == 0
     assert not (tmp_path / "IMPORTED").exists()
     # what validation finds without importing: a missing function, a syntax error, a missing module

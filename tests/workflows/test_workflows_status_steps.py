@@ -19,6 +19,7 @@ def test_status_reports_steps_without_simulations(tmp_path, capsys):
     study = tmp_path / "study.yaml"
     study.write_text(textwrap.dedent(STUDY), encoding="utf-8")
     results = tmp_path / "results"
+    results.mkdir()                     # an empty campaign folder: every step "not run"
     assert main(["status", str(study), "--results", str(results), "--json"]) == 0
     before = json.loads(capsys.readouterr().out)
     assert not before["steps"]["doe"]["run"] and not before["steps"]["rsm"]["run"]

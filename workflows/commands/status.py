@@ -1,6 +1,7 @@
 """``study status STUDY.yaml [--json] [--results DIR]``: the campaign's counts per step and in total
 (``ok``, ``infeasible``, ``failed``, ``pending``: requested but not finished, including running), of
-the study's current model (rows stored for an earlier adapter configuration or data are not counted)."""
+the study's current model (rows stored for an earlier adapter configuration or data are not counted).
+A campaign folder that does not exist is bad input (exit 2), not a study whose steps have not run."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import argparse
 import json
 from typing import Any
 
+from simulators.errors import InputError
 from workflows.cli_options import add_results_argument, add_study_argument, load, results_dir
 
 
@@ -28,13 +30,14 @@ def campaign_status(study: Any, folder) -> dict[str, Any]:
     A step has ``run`` true when it asked the campaign for simulations or left its entry in
     ``summary.json`` (steps such as ``surrogate`` or ``report`` simulate nothing)."""
     from workflows.campaign import DB_NAME, Campaign
-    from workflows.pipeline import read_summary, study_identity
+    from workflows.pipeline import study_identity
+    from workflows.summary_file import read_study_summary
 
     counts: dict[str, Any] = {"total": dict.fromkeys(_COUNTS, 0), "steps": {}}
-    if (folder / DB_NAME).is_file():
+    if (folder / DB_NAME).exists() or (folder / DB_NAME).is_symlink():  # a folder there: one-line error
         with Campaign(folder) as campaign:
             counts = campaign.counts(identity=study_identity(study))
-    summarised = set(read_summary(folder).get("steps", {}))
+    summarised = set(read_study_summary(folder, study.name).get("steps", {}))
     steps: dict[str, Any] = {}
     for spec in study.pipeline:
         entry = counts["steps"].get(spec.name)
@@ -51,6 +54,9 @@ def campaign_status(study: Any, folder) -> dict[str, Any]:
 def main(args: argparse.Namespace) -> int:
     study = load(args)
     folder = results_dir(args, study)
+    if not folder.is_dir():  # a mistyped --results is not a campaign whose steps have "not run"
+        raise InputError(None, "--results", "an existing campaign folder (run `study run` first)",
+                         got=str(folder))
     status = campaign_status(study, folder)
     if args.json:
         print(json.dumps(status))

@@ -15,7 +15,7 @@ from workflows.report.sections import ReportOptions
 from workflows.steps.base import Record
 from workflows.steps.results import ResultError, read_entry
 from workflows.summary_file import SUMMARY_NAME as SUMMARY_NAME
-from workflows.summary_file import read_summary
+from workflows.summary_file import read_study_summary
 
 STORE_NAME = "campaign.sqlite"
 
@@ -84,7 +84,7 @@ def make_report(
     say = log or (lambda _m: None)
     info = load_study_info(study_file)
     if summary is None:
-        summary = read_summary(results_dir)
+        summary = read_study_summary(results_dir, info.name)
     if records is None:
         say(f"report: reading the campaign store in {results_dir}")
         records = read_records(results_dir, study_file, summary)

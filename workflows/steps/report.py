@@ -81,8 +81,9 @@ class ReportStep(Step):
     options_model = ReportStepOptions
 
     def run(self, ctx: StepContext) -> ReportResult:
-        from workflows.report.build import make_report, read_summary, records_with_steps, requesting_steps
+        from workflows.report.build import make_report, records_with_steps, requesting_steps
         from workflows.report.surfaces import load_predictors
+        from workflows.summary_file import read_summary
 
         opts: ReportStepOptions = self.options
         results = Path(ctx.results_dir)

@@ -17,20 +17,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from best_times import best_of  # noqa: E402
+
 from simulators.rotorcraft.engine import Powerplant, load_engine  # noqa: E402
 from simulators.rotorcraft.engine.off_design import inlet_state  # noqa: E402
 
 N_POINTS = 1200
-
-
-def best_of(fn, repeat=25):
-    """Best of ``repeat`` runs (the machine is shared: the best run is the code's own cost)."""
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def main() -> None:
@@ -53,11 +45,11 @@ def measure(engine, rng) -> None:
     t_deck_ready = time.perf_counter() - t0
     solver = build.solver
     inlet = inlet_state(engine, h, mach, dev)
-    t_direct = best_of(lambda: direct.solver.at_power(inlet, power), repeat=3)
-    t_lookup = best_of(lambda: solver.at_power(inlet, power))
-    t_inlet = best_of(lambda: inlet_state(engine, h, mach, dev))
+    t_direct = best_of(lambda: direct.solver.at_power(inlet, power), 3)
+    t_lookup = best_of(lambda: solver.at_power(inlet, power), 25)
+    t_inlet = best_of(lambda: inlet_state(engine, h, mach, dev), 25)
     solver.direct_points = 0
-    t_plant = best_of(lambda: build.operating_point(power, h, mach, dev))
+    t_plant = best_of(lambda: build.operating_point(power, h, mach, dev), 25)
     fallback = solver.direct_points
     print(f"{engine.name}: {N_POINTS} points")
     print(f"  direct solve (vectorised matching)      {t_direct * 1e3:9.2f} ms"

@@ -8,26 +8,18 @@ Run from the repository root: ``python benchmarks/modal_speed.py [BLADE_OR_AIRCR
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from best_times import best_of  # noqa: E402
+
 from simulators.rotorcraft.modal import blade_modes, fan_chart, load_blade  # noqa: E402
 from simulators.rotorcraft.modal.beam_functions import _roots_cached  # noqa: E402
 
 DEFAULT = Path(__file__).resolve().parents[1] / "tests" / "modal" / "data" / "stepped-hingeless.yaml"
-
-
-def best_of(function, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:

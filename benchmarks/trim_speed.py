@@ -14,21 +14,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from best_times import median_wall_cpu  # noqa: E402
+
 from simulators.rotorcraft.aircraft import load_aircraft  # noqa: E402
 from simulators.rotorcraft.performance import PowerModel  # noqa: E402
 from simulators.rotorcraft.units import FPM_TO_M_S, KT_TO_M_S  # noqa: E402
-
-
-def _median_time(func, repeats: int) -> tuple[float, float]:
-    """Median wall-clock and median CPU time of ``func()`` (CPU time is what the code costs on a shared
-    machine, where wall-clock time also counts waiting for a core)."""
-    wall, cpu = [], []
-    for _ in range(repeats):
-        start, start_cpu = time.perf_counter(), time.process_time()
-        func()
-        wall.append(time.perf_counter() - start)
-        cpu.append(time.process_time() - start_cpu)
-    return float(np.median(wall)), float(np.median(cpu))
 
 
 def main(path: str) -> None:
@@ -46,8 +36,8 @@ def main(path: str) -> None:
     mass = 0.5 * (aircraft.oew_kg + aircraft.mtow_kg)
     one = direct.power_required(mass, 80 * KT_TO_M_S, 0.0, 500.0)
     assert bool(one["feasible"]), one["reason"]
-    t_direct, c_direct = _median_time(lambda: direct.power_required(mass, 80 * KT_TO_M_S, 0.0, 500.0), 15)
-    t_deck, c_deck = _median_time(lambda: deck.power_required(*steps), 30)
+    t_direct, c_direct = median_wall_cpu(lambda: direct.power_required(mass, 80 * KT_TO_M_S, 0.0, 500.0), 15)
+    t_deck, c_deck = median_wall_cpu(lambda: deck.power_required(*steps), 30)
     print(f"aircraft: {aircraft.name}")
     print(f"deck build or cache load: {build * 1e3:.0f} ms")
     table = deck.deck.free_air

@@ -45,3 +45,31 @@ def branin_study_text(name: str, pipeline: str, *, problem: str = "branin") -> s
     """The text of a study ``name`` minimising ``problem`` (``branin`` or ``branin_partial``) whose
     ``pipeline:`` entries are ``pipeline``."""
     return BRANIN.format(name=name, problem=problem) + pipeline
+
+
+def python_adapter(function: str, inputs: list[str], outputs: list[str]) -> str:
+    """The flow-YAML ``adapter:`` of the ``python`` adapter calling ``function`` ("module:name")."""
+    return (f'{{name: python, config: {{function: "{function}", inputs: [{", ".join(inputs)}], '
+            f'outputs: [{", ".join(outputs)}]}}}}')
+
+
+def analytic_adapter(problem: str, dimension: int | None = None, extra: str = "") -> str:
+    """The flow-YAML ``adapter:`` of the analytic problem ``problem`` of :mod:`simulators.analytic`."""
+    dim = f", dimension: {dimension}" if dimension is not None else ""
+    return f"{{name: analytic, config: {{problem: {problem}{dim}{extra}}}}}"
+
+
+def study_text(name: str, adapter: str, variables: dict[str, float | None], pipeline: str,
+               outputs: dict[str, str] | None = None, *, extra: str = "") -> str:
+    """A study ``name`` on ``adapter`` (flow YAML) with ``variables`` in [0, 1] (name -> baseline, None:
+    the midpoint by default), ``outputs`` (name -> sense, or a flow mapping such as ``{units: "-",
+    sense: minimise}``), ``extra`` top-level YAML lines and the ``pipeline:`` entries ``pipeline``
+    (YAML lines indented by two spaces)."""
+    lines = [f"name: {name}", f"adapter: {adapter}", "variables:"]
+    for var, baseline in variables.items():
+        lines.append(f"  {var}: {{bounds: [0, 1]{'' if baseline is None else f', baseline: {baseline}'}}}")
+    if outputs:
+        lines.append("outputs:")
+        lines += [f"  {out}: {spec if spec.startswith('{') else f'{{sense: {spec}}}'}"
+                  for out, spec in outputs.items()]
+    return "\n".join(lines) + "\n" + extra + "pipeline:\n" + pipeline

@@ -12,7 +12,6 @@ import surrogates.kriging_starts as ks
 from surrogates.kriging import KrigingSurface, correlation_condition
 from surrogates.kriging_starts import fit_searches, n_starts
 from surrogates.surface_set import SurfaceSet
-from workflows.evaluator import Evaluator
 
 
 def _data(n=30, seed=3):
@@ -34,13 +33,6 @@ def _same(a: KrigingSurface, b: KrigingSurface, probe) -> None:
     assert a.models_[0].optimal_rlf_value == b.models_[0].optimal_rlf_value
     np.testing.assert_array_equal(a.predict(probe), b.predict(probe))
     np.testing.assert_array_equal(a.loo_predictions(), b.loo_predictions())
-
-
-@pytest.fixture(scope="module")
-def pool():
-    evaluator = Evaluator(None, jobs=2)
-    yield evaluator
-    evaluator.close()
 
 
 @pytest.mark.parametrize("kind", ["KRG", "KPLS"])

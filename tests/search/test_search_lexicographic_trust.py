@@ -13,6 +13,7 @@ import textwrap
 
 import pytest
 
+from tests.study_texts import python_adapter, study_text
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
@@ -23,24 +24,13 @@ def evaluate(x):
             "g": 1.0 + 0.5 * x1 + (x2 - 0.7) ** 2 + (x3 - 0.2) ** 2 + (x4 - 0.5) ** 2}
 """
 
-STUDY = """\
-name: flat-lexicographic
-adapter:
-  name: python
-  config: {function: "lexflat_model:evaluate", inputs: [x1, x2, x3, x4], outputs: [f, g]}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-  x4: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f: {sense: minimise}
-  g: {sense: minimise}
-pipeline:
+STUDY = study_text(
+    "flat-lexicographic", python_adapter("lexflat_model:evaluate", ["x1", "x2", "x3", "x4"], ["f", "g"]),
+    dict.fromkeys(["x1", "x2", "x3", "x4"], 0.5), outputs={"f": "minimise", "g": "minimise"}, pipeline="""\
   - {name: doe, step: doe, samples: 40, seed: 3}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: opt, step: optimise, surrogate: rsm, objective: fOPTIONS}
-"""
+""")
 
 
 def run(tmp_path, options: str):

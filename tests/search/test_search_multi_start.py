@@ -20,6 +20,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.study_texts import python_adapter, study_text
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.multi_start import Candidate, distinct_starts
 from workflows.search.sae import SAE
@@ -85,23 +86,13 @@ def evaluate(x):
             "h": r2}
 """
 
-STUDY = """\
-name: narrow-well
-adapter:
-  name: python
-  config: {function: "well_model:evaluate", inputs: [x1, x2], outputs: [f, h]}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.3}
-outputs:
-  f: {sense: minimise}
-  h: {sense: minimise}
-pipeline:
+STUDY = study_text("narrow-well", python_adapter("well_model:evaluate", ["x1", "x2"], ["f", "h"]),
+                   {"x1": 0.5, "x2": 0.3}, outputs={"f": "minimise", "h": "minimise"}, pipeline="""\
   - {name: doe, step: doe, samples: 20, seed: 2}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: h_opt, step: optimise, surrogate: rsm, objective: h, tie_break: []}
   - {name: f_opt, step: optimise, surrogate: rsm, objective: f, tie_break: [], refine: {budget: 10STARTS}}
-"""
+""")
 
 
 def run(tmp_path, starts: str):

@@ -41,13 +41,6 @@ def _same(one: SurfaceSet, other: SurfaceSet, probe: np.ndarray) -> None:
         np.testing.assert_array_equal(s.loo_predictions(), t.loo_predictions())
 
 
-@pytest.fixture(scope="module")
-def pool():
-    evaluator = Evaluator(None, jobs=2)
-    yield evaluator
-    evaluator.close()
-
-
 def test_parallel_fits_equal_serial_fits_to_the_bit(pool):
     X, Y, lower, upper = _data()
     probe = lower + np.random.default_rng(4).random((200, 3)) * (upper - lower)

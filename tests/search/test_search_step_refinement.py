@@ -12,7 +12,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from tests.study_texts import branin_study_text
+from tests.study_texts import branin_study_text, python_adapter, study_text
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
@@ -95,21 +95,13 @@ def evaluate(x):
     return {"f": (x1 - 0.7) ** 2 + (x2 - 0.7) ** 2 + 1.0, "feasible": 1.0 if x1 + x2 <= 1.0 else 0.0}
 """
 
-FEASIBLE_STUDY = """\
-name: feasible-test
-adapter:
-  name: python
-  config: {function: "searchmodel_feasible:evaluate", inputs: [x1, x2], outputs: [f, feasible]}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.2}
-  x2: {bounds: [0, 1], baseline: 0.2}
-outputs:
-  f: {sense: minimise}
-pipeline:
+FEASIBLE_STUDY = study_text(
+    "feasible-test", python_adapter("searchmodel_feasible:evaluate", ["x1", "x2"], ["f", "feasible"]),
+    {"x1": 0.2, "x2": 0.2}, outputs={"f": "minimise"}, pipeline="""\
   - {name: doe, step: doe, samples: 60, seed: 5}
   - {name: rsm, step: surrogate, data: doe}
   - {name: opt, step: optimise, surrogate: rsm, objective: f, constraints: ["feasible >= 0.5"]}
-"""
+""")
 
 
 def test_feasibility_surface_keeps_the_search_feasible(tmp_path):

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from simulators.rotorcraft.mission_adapter import MissionAdapter
+from tests.sensitivity.police_adapter import police_adapter
 from workflows.cli import main
 
 STUDIES = Path(__file__).resolve().parents[2] / "studies"
@@ -19,12 +19,7 @@ ETA = "aircraft:powerplant.transmission_efficiency"
 
 @pytest.fixture(scope="module")
 def adapter():
-    config = {"aircraft": "aircraft/bo105.yaml", "mission": "missions/police.yaml",
-              "numerics": {"time_step_s": 10, "dynamic_time_step_s": 2, "decks": False}}
-    a = MissionAdapter(config, base_dir=STUDIES, source="test")
-    a.check()
-    a.setup()
-    return a
+    return police_adapter()
 
 
 def test_parameters_are_the_data_files_numeric_keys(adapter):

@@ -5,15 +5,12 @@ weights 7/12 and 5/12). A small source grid keeps the database builds to seconds
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from simulators.rotorcraft.mission_adapter import MissionAdapter
 from simulators.rotorcraft.noise.rotor_source import source_database
+from tests.sensitivity.police_adapter import police_adapter
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
 AREA, ETA = "aircraft:fuselage.flat_plate_area_m2", "aircraft:powerplant.transmission_efficiency"
 
 
@@ -21,12 +18,7 @@ AREA, ETA = "aircraft:fuselage.flat_plate_area_m2", "aircraft:powerplant.transmi
 def adapter():
     noise = {"areas": [{"name": "boo", "lat_deg": 59.313, "lon_deg": 18.27, "radius_m": 2000}],
              "source": {"airspeeds_kt": [60, 100], "flight_path_angles_deg": [0]}}
-    config = {"aircraft": "aircraft/bo105.yaml", "mission": "missions/police.yaml", "noise": noise,
-              "numerics": {"time_step_s": 10, "dynamic_time_step_s": 2, "decks": False}}
-    a = MissionAdapter(config, base_dir=STUDIES, source="test")
-    a.check()
-    a.setup()
-    return a
+    return police_adapter(noise=noise)
 
 
 def test_parameter_databases_are_reused_or_interpolated(adapter):

@@ -13,27 +13,19 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.study_texts import analytic_adapter, study_text
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.sensitivity.uncertain import UncertainParameter, latin_hypercube
 from workflows.study import load_study
 
-STUDY = """\
-name: robust
-adapter: {name: analytic, config: {problem: sphere, dimension: 2, data: model.yaml}}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.9}
-  x2: {bounds: [0, 1], baseline: 0.1}
-outputs:
-  f: {sense: minimise}
-uncertain:
-UNCERTAIN
-pipeline:
+STUDY = study_text("robust", analytic_adapter("sphere", 2, ", data: model.yaml"), {"x1": 0.9, "x2": 0.1},
+                   outputs={"f": "minimise"}, extra="uncertain:\nUNCERTAIN\n", pipeline="""\
   - {name: doe, step: doe, samples: 20, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf, validation: none}
   - {name: opt, step: optimise, surrogate: rsm, objective: f, restarts: 0}
   - {name: robust, step: uncertainty, samples: 16, seed: 3}
-"""
+""")
 
 
 def sphere(x1: float, x2: float) -> float:

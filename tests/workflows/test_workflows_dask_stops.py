@@ -11,6 +11,7 @@ import time
 import distributed  # noqa: F401 - a test dependency: its absence fails loudly, never skips
 import pytest
 
+from tests.study_texts import python_adapter, study_text
 from workflows.campaign import Campaign
 from workflows.evaluator import local_cluster
 from workflows.pipeline import RunOptions, run_pipeline
@@ -37,15 +38,8 @@ def evaluate(inputs):
     return {"f": a + b}
 """
 
-STUDY = """\
-name: dask-stops
-adapter: {name: python, config: {function: "sleeper:evaluate", inputs: [a, b], outputs: [f]}}
-variables:
-  a: {bounds: [0, 1]}
-  b: {bounds: [0, 1]}
-pipeline:
-  - {name: doe, step: doe, samples: 10, seed: 4}
-"""
+STUDY = study_text("dask-stops", python_adapter("sleeper:evaluate", ["a", "b"], ["f"]),
+                   {"a": None, "b": None}, pipeline="  - {name: doe, step: doe, samples: 10, seed: 4}\n")
 
 
 def _run(folder, write_study, address, timeout_s, *, sleep_s: float, interrupt: bool):

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.study_texts import python_adapter, study_text
 from workflows.campaign import Campaign
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
@@ -43,17 +44,8 @@ def evaluate(inputs):
     return {"f": a + b, "g": a - b}
 """
 
-STUDY = """\
-name: fail-test
-adapter:
-  name: python
-  config: {function: "model:evaluate", inputs: [a, b], outputs: [f, g]}
-variables:
-  a: {bounds: [0, 1]}
-  b: {bounds: [0, 1]}
-pipeline:
-  - {name: doe, step: doe, samples: 10, seed: 4}
-"""
+STUDY = study_text("fail-test", python_adapter("model:evaluate", ["a", "b"], ["f", "g"]),
+                   {"a": None, "b": None}, pipeline="  - {name: doe, step: doe, samples: 10, seed: 4}\n")
 
 EXPECTED = {
     0: "'f' is nan",

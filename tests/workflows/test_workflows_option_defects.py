@@ -5,28 +5,19 @@ from __future__ import annotations
 
 import pytest
 
+from tests.study_texts import analytic_adapter, study_text
 from workflows.cli import main
 
-STUDY = """\
-name: option-defects
-adapter:
-  name: analytic
-  config: {problem: zdt1, dimension: 3}
-variables:
-  x1: {bounds: [0, 1]}
-  x2: {bounds: [0, 1]}
-  x3: {bounds: [0, 1]}
-outputs:
-  f1: {units: "-", sense: minimise}
-  f2: {units: "-", sense: minimise}
-pipeline:
+DIMENSIONLESS = '{units: "-", sense: minimise}'
+STUDY = study_text("option-defects", analytic_adapter("zdt1", 3), dict.fromkeys(["x1", "x2", "x3"]),
+                   outputs={"f1": DIMENSIONLESS, "f2": DIMENSIONLESS}, pipeline="""\
   - {name: doe, step: doe, method: lhs, samples: 10, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: f2_opt, step: optimise, surrogate: rsm, objective: f2}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 5, verify: 2}
   - {name: front_model, step: pareto_model, pareto: front}
   - {name: pick, step: select, pareto_model: front_model, trade: 0.4}
-"""
+""")
 
 DEFECTS = [
     # a tie-break listing one output twice (the second ranks nothing)

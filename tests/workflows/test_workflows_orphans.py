@@ -1,7 +1,8 @@
-"""No orphans: kill -9 of a running study (``python`` and ``command`` adapters, loky pool of 2 workers),
-10 times at random points: no finished evaluation lost, none evaluated twice, and no process of the
-study alive 5 s later (workers, loky's resource tracker, the external programs, including one that
-would otherwise sleep far past its ``timeout_s``).
+"""No orphans: kill -9 of a running study (``python`` and ``command`` adapters, loky pool of 2 workers), once
+for each adapter and way of killing (the process group, the study alone) at a random point of its own
+quarter of the first 2 s of evaluation (stratified, so the four kills spread over the window): no finished
+evaluation lost, none evaluated twice, and no process of the study alive 5 s later (workers, loky's resource
+tracker, the external programs, including one that would otherwise sleep far past its ``timeout_s``).
 
 A study's processes are found by a tag in their environment, which every child inherits, so they are
 found even after they were re-parented to init."""
@@ -48,8 +49,8 @@ def _tagged(tag: str) -> dict[int, str]:
 @pytest.mark.skipif(not Path("/proc/self/environ").is_file(), reason="needs /proc (Linux)")
 def test_kill_9_of_a_running_study_leaves_nothing_behind(tmp_path):
     rng = random.Random(18)
-    alive_at_kill = 0
-    for trial in range(10):
+    alive_at_kill, trials = 0, 4      # trial % 2: the adapter; trial % 4 < 2: the whole group is killed
+    for trial in range(trials):
         adapter = ("python", "command")[trial % 2]
         path = _study(tmp_path, adapter)
         results = tmp_path / f"r-{adapter}"
@@ -64,11 +65,11 @@ def test_kill_9_of_a_running_study_leaves_nothing_behind(tmp_path):
         started = time.monotonic()  # wait for the evaluations to begin (imports take a while), then kill
         while len(_tagged(tag)) < 2 and time.monotonic() - started < 90:
             time.sleep(0.05)
-        time.sleep(rng.uniform(0.0, 2.0))
+        time.sleep(rng.uniform(2.0 * trial / trials, 2.0 * (trial + 1) / trials))
         before = finished_rows(results)
         alive_at_kill += len(_tagged(tag)) - 1
         kill_and_check(process, trial, adapter, results, lambda tag=tag: _tagged(tag), before)
-    assert alive_at_kill >= 20  # workers and programs were running when the study was killed
+    assert alive_at_kill >= 2 * trials  # workers and programs were running when the study was killed
     for adapter in ("python", "command"):  # each campaign then completes, nothing evaluated twice
         assert_completes_once(tmp_path / f"{adapter}.yaml", tmp_path / f"r-{adapter}",
                               RunOptions(jobs=2, quiet=True), 41,

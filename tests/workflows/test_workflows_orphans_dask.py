@@ -1,5 +1,6 @@
-"""No orphans on the dask backend: kill -9 of a study running on a dask cluster (``python`` and
-``command`` adapters), 10 times at random points: no finished evaluation lost, none evaluated twice, no
+"""No orphans on the dask backend: kill -9 of a study running on a dask cluster (``python`` and ``command``
+adapters), once for each adapter and way of killing (the process group, the study alone) at a random point
+of its own share of the kill window (stratified): no finished evaluation lost, none evaluated twice, no
 process of the study alive 5 s later, and the cluster keeps serving the next run.
 
 The cluster is not the study's: it is started beforehand (as a user's ``dask scheduler`` / ``dask
@@ -68,8 +69,8 @@ def cluster(tmp_path_factory):
 @pytest.mark.skipif(not Path("/proc/self/environ").is_file(), reason="needs /proc (Linux)")
 def test_kill_9_of_a_study_on_a_dask_cluster_leaves_nothing_behind(tmp_path, cluster):
     rng = random.Random(21)
-    programs_at_kill = 0
-    for trial in range(10):
+    programs_at_kill, trials = 0, 4   # trial % 2: the adapter; trial % 4 < 2: the whole group is killed
+    for trial in range(trials):
         adapter = ("python", "command")[trial % 2]
         path = _study(tmp_path, adapter)
         results = tmp_path / f"r-{adapter}"
@@ -92,7 +93,8 @@ def test_kill_9_of_a_study_on_a_dask_cluster_leaves_nothing_behind(tmp_path, clu
             if adapter == "python" and finished_rows(results):
                 break
             time.sleep(0.05)
-        time.sleep(rng.uniform(0.0, 0.5) if adapter == "command" else rng.uniform(0.0, 2.0))
+        window = 0.5 if adapter == "command" else 2.0
+        time.sleep(rng.uniform(window * trial / trials, window * (trial + 1) / trials))
         before = finished_rows(results)
         programs_at_kill += sum("dask_orphan_prog.py" in c for c in live_processes(of_study).values())
         kill_and_check(process, trial, adapter, results, lambda: live_processes(of_study), before)

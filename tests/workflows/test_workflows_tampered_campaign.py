@@ -16,26 +16,15 @@ from pathlib import Path
 
 import pytest
 
+from tests.study_texts import two_objective_study
 from workflows.cli import main
 
-STUDY = """\
-name: tampered
-adapter:
-  name: analytic
-  config: {problem: zdt1, dimension: 3}
-variables:
-  x1: {bounds: [0, 1], baseline: 0.5}
-  x2: {bounds: [0, 1], baseline: 0.5}
-  x3: {bounds: [0, 1], baseline: 0.5}
-outputs:
-  f1: {sense: minimise}
-  f2: {sense: minimise}
-pipeline:
+STUDY = two_objective_study("tampered", """\
   - {name: doe, step: doe, method: lhs, samples: 12, seed: 1}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
   - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 3, verify: 1}
   - {name: front_model, step: pareto_model, pareto: front}
-"""
+""")
 
 
 def _call(argv: list[str], capsys) -> tuple[int, str]:

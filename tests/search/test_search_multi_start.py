@@ -20,6 +20,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.one_line_errors import run_fails_with
 from tests.study_texts import python_adapter, study_text
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.multi_start import Candidate, distinct_starts
@@ -131,15 +132,9 @@ def test_multi_start_from_an_earlier_steps_design_finds_the_well(tmp_path):
 
 @pytest.mark.parametrize("starts", ["0", "1.5", "two", "true"])
 def test_bad_starts_exit_2(tmp_path, capsys, starts):
-    from workflows.cli import main
-
     (tmp_path / "well_model.py").write_text(MODEL)
-    path = tmp_path / "study.yaml"
-    path.write_text(STUDY.replace("STARTS", f", starts: {starts}"), encoding="utf-8")
-    assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert "pipeline.f_opt.refine.starts" in err and str(path) in err
-    assert "Traceback" not in err and len(err.splitlines()) == 1
+    run_fails_with(tmp_path, capsys, STUDY.replace("STARTS", f", starts: {starts}"),
+                   "pipeline.f_opt.refine.starts")
 
 
 def test_multi_start_is_reproducible_across_jobs(tmp_path):
@@ -186,12 +181,6 @@ def test_refit_on_earlier_recomputes_when_an_earlier_steps_simulations_change(tm
 
 @pytest.mark.parametrize("value", ["1", "maybe", "[true]"])
 def test_bad_refit_on_earlier_exits_2(tmp_path, capsys, value):
-    from workflows.cli import main
-
     (tmp_path / "well_model.py").write_text(MODEL)
-    path = tmp_path / "study.yaml"
-    path.write_text(STUDY.replace("STARTS", f", refit_on_earlier: {value}"), encoding="utf-8")
-    assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert "pipeline.f_opt.refine.refit_on_earlier" in err
-    assert "Traceback" not in err and len(err.splitlines()) == 1
+    run_fails_with(tmp_path, capsys, STUDY.replace("STARTS", f", refit_on_earlier: {value}"),
+                   "pipeline.f_opt.refine.refit_on_earlier")

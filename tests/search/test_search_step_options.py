@@ -7,8 +7,8 @@ from __future__ import annotations
 import pytest
 
 from simulators.errors import InputError
+from tests.one_line_errors import run_fails_with
 from tests.study_texts import branin_study_text
-from workflows.cli import main
 from workflows.search.front_refine import FrontRefinement
 from workflows.search.surface_problem import OutputConstraint
 from workflows.steps import options_models, step_class
@@ -146,11 +146,7 @@ def test_bad_options_name_their_key(kind, raw, key, expected):
     ],
 )
 def test_bad_options_exit_2(tmp_path, capsys, line, key):
-    path = tmp_path / "study.yaml"
-    path.write_text(branin_study_text("branin-opt", DOE_AND_RSM + "  " + line + "\n"), encoding="utf-8")
-    assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
-    err = capsys.readouterr().err
-    assert key in err and "Traceback" not in err
+    run_fails_with(tmp_path, capsys, branin_study_text("branin-opt", DOE_AND_RSM + "  " + line + "\n"), key)
 
 
 def test_select_shorthand_options(tmp_path):

@@ -10,8 +10,8 @@ import textwrap
 
 import pytest
 
+from tests.one_line_errors import run_fails_with
 from tests.study_texts import two_objective_study
-from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
@@ -75,8 +75,4 @@ def test_absolute_tolerance(tmp_path):
     (", tie_tol: small", "pipeline.f1_opt.tie_tol"),
 ])
 def test_bad_tie_break_options_exit_2(tmp_path, capsys, options, key):
-    path = tmp_path / "study.yaml"
-    path.write_text(STUDY.replace("OPTIONS", options), encoding="utf-8")
-    assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert key in err and str(path) in err and "Traceback" not in err and len(err.splitlines()) == 1
+    run_fails_with(tmp_path, capsys, STUDY.replace("OPTIONS", options), key)

@@ -13,8 +13,8 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.one_line_errors import run_fails_with
 from tests.study_texts import two_objective_study
-from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.front_screen import screen_front
 from workflows.search.indicators import front_indicators, gd, hypervolume, igd
@@ -111,11 +111,7 @@ def test_simulated_front_is_never_dominated_and_measured(tmp_path, front):
     (", method: nsga2, nsga2: 3", "pipeline.front.nsga2"),
 ])
 def test_bad_method_options_exit_2(tmp_path, capsys, front, key):
-    path = tmp_path / "study.yaml"
-    path.write_text(STUDY.replace("FRONT", front), encoding="utf-8")
-    assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert key in err and str(path) in err and "Traceback" not in err and len(err.splitlines()) == 1
+    run_fails_with(tmp_path, capsys, STUDY.replace("FRONT", front), key)
 
 
 POINTS_STUDY = two_objective_study("zdt-points", """\

@@ -8,6 +8,7 @@ import shutil
 
 import pytest
 
+from tests.one_line_errors import assert_one_line_error as _one_line_error
 from workflows.cli import main
 from workflows.cli_options import cpu_count
 
@@ -20,15 +21,6 @@ variables:
 pipeline:
   - {name: doe, step: doe, samples: 4, seed: 1}
 """
-
-
-def _one_line_error(capsys, code: int, *words: str) -> str:
-    err = capsys.readouterr().err.strip()
-    assert code == 2, err
-    assert err.count("\n") == 0 and "Traceback" not in err and err.startswith("study: error: "), err
-    for word in words:
-        assert word in err, err
-    return err
 
 
 def test_jobs_is_capped_at_the_cpu_count(tmp_path, write_study, capsys):

@@ -9,7 +9,8 @@ import json
 
 import pytest
 
-from tests.workflows.test_workflows_cli_guards import TINY, _one_line_error
+from tests.one_line_errors import assert_one_line_error as _one_line_error
+from tests.workflows.test_workflows_cli_guards import TINY
 from workflows.cli import main
 
 

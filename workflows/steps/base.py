@@ -165,6 +165,9 @@ class Step(ABC):
     # the pydantic model ``study schema`` exports for a step that overrides ``parse_options`` (validates
     # with that model, then converts); None: ``options_model``
     options_schema: ClassVar[type | None] = None
+    # the function ``(raw, where) -> options`` that validates with ``options_schema`` and converts (its
+    # frozen options dataclass); None: the default :meth:`parse_options`
+    options_parser: ClassVar[Callable[[Mapping[str, Any], OptionContext], Any] | None] = None
 
     def __init__(self, name: str, options: Any) -> None:
         self.name = name
@@ -201,7 +204,10 @@ class Step(ABC):
         The default validates them with :attr:`options_model` (its validators read ``where`` from the
         validation context: :func:`workflows.steps.step_options.where`). A step without a model
         overrides this and raises :class:`simulators.errors.InputError` with ``where.file`` and a key
-        path under ``where.key`` (e.g. ``pipeline.doe.samples``) naming what was expected."""
+        path under ``where.key`` (e.g. ``pipeline.doe.samples``) naming what was expected. A step
+        with an :attr:`options_parser` is parsed by it."""
+        if cls.options_parser is not None:
+            return cls.options_parser(raw, where)
         if cls.options_model is None:
             raise NotImplementedError(f"step {cls.kind}: no options_model and no parse_options")
         return validate(cls.options_model, dict(raw or {}), where.file, key=where.key,

@@ -45,7 +45,6 @@ them (criterion outputs) and the simulations added, the extra simulations and ``
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -64,7 +63,7 @@ from workflows.search.nsga2 import nsga2_front
 from workflows.search.surface_problem import surface_problem
 from workflows.search.verification import rsm_errors_pct
 from workflows.steps.artifacts import earlier_artifact, require_fitted
-from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.base import Step, StepContext
 from workflows.steps.front_points import refine_front_points
 from workflows.steps.front_vs_optima import (
     anchor_starts,
@@ -89,10 +88,7 @@ class ParetoStep(Step):
     artifact_shape = {"X": (list, np.ndarray), "F": (list, np.ndarray), "predicted": dict, "anchors": dict,
                       "utopia": list, "nadir": list, "infeasible": list}
     options_schema = ParetoSchema
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> ParetoOptions:
-        return parse_pareto_options(raw, where)
+    options_parser = staticmethod(parse_pareto_options)
 
     def run(self, ctx: StepContext) -> ParetoResult:
         o: ParetoOptions = self.options

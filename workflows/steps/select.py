@@ -28,9 +28,6 @@ selected and ``trade_not_binding`` says so (exit 0).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 from simulators.errors import InputError
 from workflows.search.selection import (
     Selection,
@@ -42,7 +39,7 @@ from workflows.search.selection import (
 from workflows.search.selection_correction import correct_selection
 from workflows.search.selection_guard import guard_selection
 from workflows.search.verification import rsm_errors_pct, tradeoff_pct
-from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.base import Step, StepContext
 from workflows.steps.pareto_model import load_pareto_model
 from workflows.steps.records import baseline_outputs, record_entry, simulated_outputs
 from workflows.steps.results.codec import from_entry
@@ -62,10 +59,7 @@ class SelectStep(Step):
     kind = "select"
 
     options_schema = SelectSchema
-
-    @classmethod
-    def parse_options(cls, raw: Mapping[str, Any], where: OptionContext) -> SelectOptions:
-        return parse_select_options(raw, where)
+    options_parser = staticmethod(parse_select_options)
 
     def run(self, ctx: StepContext) -> SelectResult:
         o: SelectOptions = self.options

@@ -137,8 +137,10 @@ def _parse_adapter(raw: AdapterSection, file: Path) -> tuple[AdapterSpec, Adapte
 # variables, fixed inputs, outputs
 
 
-def _variables(raw: StudyFile, file: Path, inputs: Mapping[str, Any]) -> tuple[Variable, ...]:
-    """The design variables; their ties checked against the adapter's inputs (one driver per input)."""
+def study_variables(raw: StudyFile, file: Path, inputs: Mapping[str, Any]) -> tuple[Variable, ...]:
+    """The design variables; their ties checked against the adapter's inputs (one driver per input;
+    ``inputs`` empty: ties are checked among themselves only, as the report reads a study without its
+    adapter)."""
     variables = []
     driver: dict[str, str] = {}
     for name, spec in raw.variables.items():
@@ -173,7 +175,10 @@ def _fixed(raw: StudyFile, file: Path, inputs: Mapping[str, Any], variables: tup
     return fixed
 
 
-def _outputs(raw: StudyFile, file: Path, declared: Mapping[str, Any], variables: tuple[str, ...]):
+def study_outputs(raw: StudyFile, file: Path, declared: Mapping[str, Any],
+                  variables: tuple[str, ...]) -> tuple[OutputSpec, ...]:
+    """The outputs of interest, checked against the adapter's ``declared`` outputs (empty: not checked)
+    and the design variables' names."""
     specs = []
     for name, spec in (raw.outputs or {}).items():
         key = f"outputs.{name}"
@@ -245,12 +250,12 @@ def load_study(path: str | Path) -> Study:
     raw = validate(StudyFile, document.data, file, document=document)
     adapter_spec, adapter = _parse_adapter(raw.adapter, file)
     inputs = adapter.inputs()
-    variables = _variables(raw, file, inputs)
+    variables = study_variables(raw, file, inputs)
     fixed = _fixed(raw, file, inputs, variables)
     check_units(variables, inputs, file)
     check_ranges(variables, fixed, adapter, file)
     names = tuple(v.name for v in variables)
-    outputs = _outputs(raw, file, adapter.outputs(), names)
+    outputs = study_outputs(raw, file, adapter.outputs(), names)
     items = document.data.get("pipeline") or []
     pipeline = _parse_pipeline(raw, items, file, names, {o.name: o.sense for o in outputs})
     from workflows.sensitivity.uncertain import parse_uncertain  # the uncertain: section (issue 17)

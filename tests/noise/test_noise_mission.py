@@ -147,30 +147,15 @@ def test_area_epnl_is_smooth_in_altitude_and_lateral_position(
 
 
 def test_area_metric_is_converged_to_0_1_db(bo105, bo105_database, straight_trajectory, trimmed_flight):
-    coarse = _fly(bo105, bo105_database, straight_trajectory, trimmed_flight, 80.0, 300.0, east_m=300.0)
-    fine = _fly(
-        bo105,
-        bo105_database,
-        straight_trajectory,
-        trimmed_flight,
-        80.0,
-        300.0,
-        east_m=300.0,
-        settings=_settings(area_points=1024),
-    )
+    flight = (bo105, bo105_database, straight_trajectory, trimmed_flight, 80.0, 300.0)
+    coarse = _fly(*flight, east_m=300.0)
+    fine = _fly(*flight, east_m=300.0, settings=_settings(area_points=1024))
     assert abs(coarse.area_epnl_db["town"] - fine.area_epnl_db["town"]) <= 0.1
 
 
 def test_grid_fields_for_contours(bo105, bo105_database, straight_trajectory, trimmed_flight):
-    r = _fly(
-        bo105,
-        bo105_database,
-        straight_trajectory,
-        trimmed_flight,
-        80.0,
-        300.0,
-        settings=_settings(grid={"n_lat": 12, "n_lon": 9, "margin_m": 1000}),
-    )
+    r = _fly(bo105, bo105_database, straight_trajectory, trimmed_flight, 80.0, 300.0,
+             settings=_settings(grid={"n_lat": 12, "n_lon": 9, "margin_m": 1000}))
     assert r.grid["epnl_db"].shape == (12, 9) and r.grid["lat_deg"].shape == (12, 9)
     row = r.grid["epnl_db"][6]
     assert np.argmax(row) in (3, 4, 5)  # loudest near the track (grid centre column)

@@ -5,16 +5,27 @@ the finished rows read from the store while the study writes it."""
 from __future__ import annotations
 
 import os
+import random
 import signal
 import sqlite3
+import subprocess
 import sys
 import time
-from collections.abc import Callable
+import uuid
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import pytest
 
+ROOT = Path(__file__).resolve().parents[2]
+#: the environment variable whose value tags every process of one study run (children inherit it)
+TAG = "ROTORSTUDY_ORPHAN_TEST"
+#: the kill trials of a test: each adapter killed both ways (the process group, the study alone)
+TRIALS = 4
+ADAPTERS = ("python", "command")
+needs_proc = pytest.mark.skipif(not Path("/proc/self/environ").is_file(), reason="needs /proc (Linux)")
 MODEL = """
 import time
 
@@ -121,3 +132,36 @@ def assert_completes_once(study: Path, results: Path, options, count: int, times
             assert r.status == "failed" and timeout_text in r.error
         else:
             assert r.status == "ok" and r.outputs["f"] == pytest.approx(r.design["a"] + r.design["b"])
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One kill trial: its index, adapter, study file, campaign folder, the tag of its processes and
+    when to kill, as a fraction of the test's kill window."""
+
+    index: int
+    adapter: str
+    study: Path
+    results: Path
+    tag: str
+    kill_at: float
+
+
+def kill_trials(folder: Path, study: Callable[[Path, str], Path], seed: int) -> Iterator[Trial]:
+    """The :data:`TRIALS` trials: trial ``i`` runs adapter ``ADAPTERS[i % 2]`` (``study(folder,
+    adapter)``, campaign ``folder/r-<adapter>``), is killed as :func:`kill_and_check` says for ``i``,
+    at a random fraction of the window in ``[i, i + 1) / TRIALS`` (stratified: the kills spread over it)."""
+    rng = random.Random(seed)
+    for i in range(TRIALS):
+        adapter = ADAPTERS[i % 2]
+        yield Trial(i, adapter, study(folder, adapter), folder / f"r-{adapter}", uuid.uuid4().hex,
+                    rng.uniform(i / TRIALS, (i + 1) / TRIALS))
+
+
+def start_run(trial: Trial, *options: str) -> subprocess.Popen:
+    """``study run`` of the trial's study (2 jobs, ``options`` added) in its own process group, as a
+    shell job would be, its environment tagged ``TAG=trial.tag``."""
+    command = [sys.executable, "-m", "workflows", "run", str(trial.study), "--jobs", "2", *options,
+               "--results", str(trial.results), "--no-progress"]
+    return subprocess.Popen(command, cwd=ROOT, env={**os.environ, TAG: trial.tag}, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)

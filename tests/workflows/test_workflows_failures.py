@@ -163,14 +163,8 @@ def test_ctrl_c_stops_the_run_and_keeps_what_is_finished(tmp_path, write_study, 
     """SIGINT (Ctrl-C) and SIGTERM (``kill``, ``timeout``, a batch system) stop the run the same way:
     exit 128 + the signal's number, one line, finished rows kept, claims released."""
     (tmp_path / "slow.py").write_text(SLOW_MODEL)
-    path = write_study("""\
-    name: sigint-test
-    adapter: {name: python, config: {function: "slow:evaluate", inputs: [a], outputs: [f]}}
-    variables:
-      a: {bounds: [0, 1]}
-    pipeline:
-      - {name: doe, step: doe, samples: 60, seed: 1}
-    """)
+    path = write_study(study_text("sigint-test", python_adapter("slow:evaluate", ["a"], ["f"]), {"a": None},
+                                  pipeline="  - {name: doe, step: doe, samples: 60, seed: 1}\n"))
     results = tmp_path / "r"
     command = [sys.executable, "-m", "workflows", "run", str(path), "--jobs", str(jobs), "--results",
                str(results), "--no-progress"]  # fmt: skip

@@ -5,7 +5,8 @@ fronts with the selected design (Fig. 7.9, Tables 7.14/7.15)."""
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -45,6 +46,16 @@ def unreadable(st: StepResult) -> Text | None:
     return Text(f"Step {st.name}: {st.problem}.") if st.problem is not None else None
 
 
+def readable(steps: list[StepResult], kind: type, blocks: list) -> Iterator[tuple[StepResult, Any]]:
+    """Each of ``steps`` whose entry was read as a ``kind`` result, as (step, result), in order; for
+    each other step its :func:`unreadable` line is appended to ``blocks`` where it stands."""
+    for st in steps:
+        if isinstance(st.result, kind):
+            yield st, st.result
+        else:
+            blocks.append(unreadable(st))
+
+
 # ------------------------------------------------------------------------------------------ surfaces
 
 
@@ -55,11 +66,7 @@ def surfaces_section(data: ReportData, options: ReportOptions,
     if not steps:
         return None
     blocks: list = []
-    for st in steps:
-        if not isinstance(st.result, SurrogateResult):
-            blocks.append(unreadable(st))
-            continue
-        r: SurrogateResult = st.result
+    for st, r in readable(steps, SurrogateResult, blocks):
         if r.outputs:
             rows = []
             for out, q in r.outputs.items():
@@ -250,11 +257,7 @@ def pareto_section(data: ReportData, log: Log) -> Section | None:
     if not steps:
         return None
     blocks: list = []
-    for st in steps:
-        if not isinstance(st.result, ParetoResult):
-            blocks.append(unreadable(st))
-            continue
-        r: ParetoResult = st.result
+    for st, r in readable(steps, ParetoResult, blocks):
         objs, points = r.objectives, r.points
         if len(objs) < 2 or not points:
             blocks.append(Text(f"Step {st.name}: no Pareto points in its summary."))

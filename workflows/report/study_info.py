@@ -19,28 +19,11 @@ from typing import Any
 from simulators.data_file import load_yaml, validate
 from simulators.errors import InputError
 from simulators.rotorcraft.noise.settings import Area
+from workflows.study import OutputSpec, Variable, study_outputs, study_variables
 
-
-@dataclass(frozen=True)
-class VariableInfo:
-    """One design variable of the study (values in its own units)."""
-
-    name: str
-    units: str
-    lower: float
-    upper: float
-    baseline: float
-    description: str = ""
-    drives: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class OutputInfo:
-    """One output of interest: units and sense (``minimise`` / ``maximise`` / ``None``)."""
-
-    name: str
-    units: str
-    sense: str | None = None
+#: the report's design variables and outputs are the study's validated ones (:mod:`workflows.study`)
+VariableInfo = Variable
+OutputInfo = OutputSpec
 
 
 NAME_UNITS = {"kg": "kg", "s": "s", "km": "km", "m": "m", "kW": "kW", "W": "W", "K": "K", "db": "dB",
@@ -163,7 +146,7 @@ def load_study_info(path: str | Path) -> StudyInfo:
     (:mod:`workflows.study_schema`; the adapter is not instantiated, so a report can be written without
     the simulator): variables, outputs, pipeline, adapter, the data files its configuration names, and
     the file's SHA-256."""
-    from workflows.study_schema import OutputSection, StudyFile
+    from workflows.study_schema import StudyFile
 
     path = Path(path)
     document = load_yaml(path, "study file")
@@ -172,15 +155,8 @@ def load_study_info(path: str | Path) -> StudyInfo:
     raw = validate(StudyFile, document.data, path, document=document)
     config = dict(raw.adapter.config or {})
     files = _data_files(config, path.resolve().parent, "adapter.config")
-    variables = []
-    for name, spec in raw.variables.items():
-        drives = [spec.drives] if isinstance(spec.drives, str) else list(spec.drives or [name])
-        lower, upper = spec.bounds
-        baseline = spec.baseline if spec.baseline is not None else 0.5 * (lower + upper)
-        variables.append(VariableInfo(name, spec.units, float(lower), float(upper), float(baseline),
-                                      spec.description, tuple(drives)))
-    outputs = [OutputInfo(name, (spec or OutputSection()).units, (spec or OutputSection()).sense)
-               for name, spec in (raw.outputs or {}).items()]
+    variables = study_variables(raw, path, {})      # no adapter: ties checked among themselves
+    outputs = study_outputs(raw, path, {}, tuple(v.name for v in variables))
     items = document.data.get("pipeline") or []
     pipeline = [PipelineItem(entry.name, str(entry.step), {k: v for k, v in item.items()
                                                            if k not in ("name", "step")})
@@ -193,8 +169,8 @@ def load_study_info(path: str | Path) -> StudyInfo:
         adapter=raw.adapter.name,
         adapter_config=config,
         data_files=tuple(files + _referenced_files(files, path.resolve().parent)),
-        variables=tuple(variables),
-        outputs=tuple(outputs),
+        variables=variables,
+        outputs=outputs,
         pipeline=tuple(pipeline),
     )
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from workflows.sensitivity.sobol import salib_problem
+from workflows.sensitivity.sobol import indices_by_output, salib_problem
 
 
 @dataclass(frozen=True)
@@ -47,6 +47,8 @@ class MorrisResult:
         return tuple(self.names[j] for j in order)
 
     def as_dict(self) -> dict:
+        per_variable = indices_by_output(self.outputs, self.names, {
+            "mu": self.mu, "mu_star": self.mu_star, "mu_star_conf": self.mu_star_conf, "sigma": self.sigma})
         return {
             "method": "morris",
             "variables": list(self.names),
@@ -54,18 +56,7 @@ class MorrisResult:
             "num_levels": self.num_levels,
             "seed": self.seed,
             "indices": {
-                out: {
-                    "trajectories_used": int(self.trajectories_used[i]),
-                    **{
-                        name: {
-                            "mu": float(self.mu[i, j]),
-                            "mu_star": float(self.mu_star[i, j]),
-                            "mu_star_conf": float(self.mu_star_conf[i, j]),
-                            "sigma": float(self.sigma[i, j]),
-                        }
-                        for j, name in enumerate(self.names)
-                    },
-                }
+                out: {"trajectories_used": int(self.trajectories_used[i]), **per_variable[out]}
                 for i, out in enumerate(self.outputs)
             },
         }

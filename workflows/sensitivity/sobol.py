@@ -49,19 +49,17 @@ class SobolResult:
             "n_evaluations": self.n_evaluations,
             "conf_level": self.conf_level,
             "seed": self.seed,
-            "indices": {
-                out: {
-                    name: {
-                        "S1": float(self.S1[i, j]),
-                        "S1_conf": float(self.S1_conf[i, j]),
-                        "ST": float(self.ST[i, j]),
-                        "ST_conf": float(self.ST_conf[i, j]),
-                    }
-                    for j, name in enumerate(self.names)
-                }
-                for i, out in enumerate(self.outputs)
-            },
+            "indices": indices_by_output(self.outputs, self.names, {
+                "S1": self.S1, "S1_conf": self.S1_conf, "ST": self.ST, "ST_conf": self.ST_conf}),
         }
+
+
+def indices_by_output(outputs: Sequence[str], names: Sequence[str],
+                      arrays: Mapping[str, np.ndarray]) -> dict[str, dict[str, dict[str, float]]]:
+    """``{output: {variable: {key: value}}}`` of the (outputs, variables) index ``arrays`` (Sobol' S1/ST,
+    Morris mu/mu*/sigma), as plain floats for the summary."""
+    return {out: {name: {key: float(a[i, j]) for key, a in arrays.items()} for j, name in enumerate(names)}
+            for i, out in enumerate(outputs)}
 
 
 def salib_problem(names: Sequence[str], lower: np.ndarray, upper: np.ndarray) -> dict:

@@ -13,12 +13,13 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.one_line_errors import run_fails_with
 from tests.study_texts import two_objective_study
-from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.front_screen import screen_front
 from workflows.search.indicators import front_indicators, gd, hypervolume, igd
 from workflows.search.selection_guard import guard_selection
+from workflows.steps.results.pareto import FrontPoint
 from workflows.study import load_study
 
 STUDY = two_objective_study('zdt-trust', """\
@@ -63,7 +64,8 @@ def test_screen_drops_points_dominated_by_a_simulation():
 
 
 def test_guard_replaces_a_dominated_selection():
-    pts = [{"index": i, "simulated": {"f1": a, "f2": 1 - a}, "excluded": None, "design": {}, "predicted": {}}
+    pts = [FrontPoint(index=i, design={}, predicted_objectives={}, predicted={}, verified=True,
+                      excluded=None, flag=None, simulated={"f1": a, "f2": 1 - a})
            for i, a in enumerate(np.linspace(0, 1, 5))]
     g = guard_selection({"f1": 0.6, "f2": 0.6}, ["f1", "f2"], pts)     # dominated by (0.5, 0.5)
     assert g.dominated_by is not None and g.replacement == 2
@@ -109,11 +111,7 @@ def test_simulated_front_is_never_dominated_and_measured(tmp_path, front):
     (", method: nsga2, nsga2: 3", "pipeline.front.nsga2"),
 ])
 def test_bad_method_options_exit_2(tmp_path, capsys, front, key):
-    path = tmp_path / "study.yaml"
-    path.write_text(STUDY.replace("FRONT", front), encoding="utf-8")
-    assert main(["run", str(path), "--results", str(tmp_path / "r")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert key in err and str(path) in err and "Traceback" not in err and len(err.splitlines()) == 1
+    run_fails_with(tmp_path, capsys, STUDY.replace("FRONT", front), key)
 
 
 POINTS_STUDY = two_objective_study("zdt-points", """\

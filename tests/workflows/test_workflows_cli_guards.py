@@ -8,6 +8,7 @@ import shutil
 
 import pytest
 
+from tests.one_line_errors import assert_one_line_error as _one_line_error
 from workflows.cli import main
 from workflows.cli_options import cpu_count
 
@@ -20,15 +21,6 @@ variables:
 pipeline:
   - {name: doe, step: doe, samples: 4, seed: 1}
 """
-
-
-def _one_line_error(capsys, code: int, *words: str) -> str:
-    err = capsys.readouterr().err.strip()
-    assert code == 2, err
-    assert err.count("\n") == 0 and "Traceback" not in err and err.startswith("study: error: "), err
-    for word in words:
-        assert word in err, err
-    return err
 
 
 def test_jobs_is_capped_at_the_cpu_count(tmp_path, write_study, capsys):
@@ -62,6 +54,7 @@ def test_validate_and_status_run_no_user_code(tmp_path, write_study, capsys):
     """
     path = write_study(study)
     assert main(["validate", str(path)]) == 0, capsys.readouterr().err
+    (tmp_path / "r").mkdir()
     assert main(["status", str(path), "--results", str(tmp_path / "r")]) == 0
     assert not (tmp_path / "IMPORTED").exists()
     # what validation finds without importing: a missing function, a syntax error, a missing module

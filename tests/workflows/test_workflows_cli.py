@@ -44,6 +44,9 @@ def test_simulate_bad_set(branin_study, capsys, assignment, words):
 
 def test_run_status_export(branin_study, tmp_path, capsys):
     results = tmp_path / "campaign"
+    assert main(["status", str(branin_study), "--results", str(results), "--json"]) == 2  # no such folder
+    capsys.readouterr()
+    results.mkdir()
     assert main(["status", str(branin_study), "--results", str(results), "--json"]) == 0
     before = json.loads(capsys.readouterr().out)
     assert before["steps"]["doe"]["run"] is False and before["total"]["ok"] == 0

@@ -18,17 +18,10 @@ Options:
   surface's leave-one-out RMS error, at least 0.1 % of the range (:func:`workflows.search.tie_break.
   tie_tolerance`). ``polish`` in the summary holds the tolerance, its source, the limit and the
   design before (the objective's optimum) and after, both simulated;
-- ``refine``: ``false`` (default), ``true`` or ``{max_error_pct: 0.5, budget: 20, strategy:
-  trust_region, trust_radius: 0.2, infill: 4, radius: 0.05, nugget: 1e-5, polish_budget: 20}``:
-  refine the surfaces by
-  simulation until the RSM error at the verified optimum is within ``max_error_pct`` for every output,
-  or ``budget`` extra simulations are spent. Each round simulates ``infill`` random designs within
-  ``radius`` (unit cube) of the current design, refits the surfaces on their data plus every
-  simulation of this step (Kriging with its trained hyper-parameters, full Kriging with a nugget of at
-  least ``nugget``) and searches again: ``strategy: trust_region`` (default) in a box of half-width
-  ``trust_radius`` around the best simulated design, resized by the ratio of simulated to predicted
-  improvement (:mod:`workflows.search.trust_region`); ``global``: the whole space (the former
-  scheme, which can chase optimistic dips of a rough surface from corner to corner).
+- ``refine``: ``false`` (default), ``true`` or a mapping (:class:`workflows.steps.optimise_options.
+  Refinement`; docs/search.md): trust regions with simulations around the best simulated design
+  (:mod:`workflows.search.trust_region`), from several starts (``starts``), with a global stage
+  (``global_rounds``, :mod:`workflows.search.global_stage`), or the former ``strategy: global``.
 
 Reported optima are the simulated ones (thesis 7.5.2: the RSMs only drive the search). The summary
 entry holds the design, the RSM prediction, the simulation, the RSM relative error per output (Eq. 7.3)
@@ -54,6 +47,7 @@ from workflows.search.trust_region import TrustRegionHooks, TrustRegionSettings,
 from workflows.search.verification import refinement_error_pct, rsm_errors_pct, tradeoff_pct
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
+from workflows.steps.optimise_global import GlobalOutcome, objective_merit, polish_merit, run_global
 from workflows.steps.optimise_inputs import objective_loo_rms, refit_steps, steps_read
 from workflows.steps.optimise_options import OptimiseOptions, OptimiseSchema, parse_optimise_options
 from workflows.steps.optimise_report import (
@@ -62,6 +56,7 @@ from workflows.steps.optimise_report import (
     search_history,
     search_summary,
 )
+from workflows.steps.optimise_research import refine_by_global_search
 from workflows.steps.optimise_starts import runs_entry, unit_of, visible_candidates, visible_steps
 from workflows.steps.records import baseline_outputs, record_entry, simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step, simulation_keys
@@ -185,30 +180,6 @@ class OptimiseStep(Step):
         ctx.evaluate(ctx.space.from_unit(infill), step=self.name)
         return n
 
-    def _refine_global(self, ctx: StepContext, surfaces, res, iterations) -> tuple[int, bool, Any]:
-        """Refinement by global re-search: infill around the last optimum, refit, search the whole
-        space again; until the RSM error at the last verified optimum is within the threshold."""
-        o: OptimiseOptions = self.options
-        r = o.refine
-        rng = np.random.default_rng(o.search.seed)
-        used = 0
-        with ctx.progress(r.budget, f"{self.name}:global refinement", unit="sim") as bar:
-            while True:
-                if iterations[-1]["refinement_error_pct"] <= r.max_error_pct:
-                    return used, True, res
-                if used >= r.budget:
-                    return used, False, res
-                n = min(r.infill, r.budget - used - 1)
-                used += bar.advance(self._infill(ctx, rng, res.x, n, r.radius))
-                surfaces = refit_with_step(
-                    ctx, surfaces, o.search.surrogate, self.name, min_nugget=krg_nuggets(surfaces, r.nugget)
-                )
-                res = self._search(surfaces, ctx, seed_offset=len(iterations))
-                iterations.append(self._verify(ctx, surfaces, res.x, bar))
-                used += 1
-                errors = iterations[-1]["rsm_error_pct"]
-                ctx.log(f"{self.name}: refinement {len(iterations) - 1}: RSM errors {errors}")
-
     def _merit(self, iteration: Mapping[str, Any]) -> float:
         """The simulated objective to minimise (negated when maximised); infinite when the design failed
         or violates a constraint in simulation."""
@@ -307,13 +278,29 @@ class OptimiseStep(Step):
                 lambda c: o.refine.max_error_pct / 100.0 * abs(self._merit(c)), bar)
             runs, win = self._multi_start(ctx, surfaces, iterations, starts, hooks, o.refine.budget, False,
                                           self._merit)
+            g = self._global(ctx, iterations, hooks, runs[win].optimum, False,
+                             lambda s, offset, _c: self._search(s, ctx, seed_offset=offset).x,
+                             objective_merit(o.objective, o.sense, o.search.constraints))
         w = runs[win]
-        start = {"source": w.start.source}
-        if w.start.entry is not first:
+        start = {"source": g.source or w.start.source}
+        if w.start.entry is not first and g.source is None:
             start.update(design=dict(w.start.entry["design"]),
                          simulated_objective=w.start.entry["simulated"][o.objective])
-        start["runs"] = runs_entry(runs, iterations, o.objective, win)
-        return sum(r.used for r in runs), w.converged, w.optimum, w.result.last or res, start
+        start["runs"] = runs_entry(runs, iterations, o.objective, win if g.source is None else -1)
+        start["global_rounds"] = g.rounds or None
+        converged = w.converged if g.source is None else g.converged
+        return sum(r.used for r in runs) + g.used, converged, g.best, w.result.last or res, start
+
+    def _global(self, ctx: StepContext, iterations, hooks, best: int, interior: bool, search, merit
+                ) -> GlobalOutcome:
+        """The stage's global rounds (``refine: {global_rounds: N}``, :mod:`workflows.steps.optimise_global`)
+        from its best iteration ``best``; none when ``global_rounds`` is 0."""
+        r = self.options.refine
+        if not r.global_rounds:
+            return GlobalOutcome(best, 0, None, None, [])
+        trust = self._settings(r.global_budget, interior)
+        return run_global(ctx, self.name, iterations, hooks, trust, r, best, self.options.objective, search,
+                          merit, self.options.search.seed)
 
     def _tolerance(self, ctx: StepContext, surfaces) -> TieTolerance:
         o: OptimiseOptions = self.options
@@ -360,9 +347,15 @@ class OptimiseStep(Step):
         with bar:
             runs, win = self._multi_start(ctx, surfaces, its, starts, hooks, o.refine.polish_budget, True,
                                           goal.merit)
+            g = self._global(ctx, its, hooks, runs[win].optimum, True, lambda s, offset, c: goal.search(
+                s, (space.lower, space.upper), c, space.as_vector(c["design"]), offset)[1],
+                polish_merit(goal, space.as_vector))
         w = runs[win]
-        out.update(optimum=w.optimum, used=sum(r.used for r in runs), converged=w.converged,
-                   source=w.start.source, runs=runs_entry(runs, its, o.objective, win))
+        out.update(optimum=g.best, used=sum(r.used for r in runs) + g.used,
+                   converged=w.converged if g.source is None else g.converged,
+                   source=g.source or w.start.source,
+                   runs=runs_entry(runs, its, o.objective, win if g.source is None else -1),
+                   global_rounds=g.rounds or None)
         return out
 
     def _compute(self, ctx: StepContext, surfaces) -> dict[str, Any]:
@@ -378,7 +371,7 @@ class OptimiseStep(Step):
         )
         used, converged, optimum, start = 0, False, 0, None
         if o.refine is not None and o.refine.strategy == "global":
-            used, converged, res = self._refine_global(ctx, surfaces, res, iterations)
+            used, converged, res = refine_by_global_search(self, ctx, surfaces, res, iterations)
             optimum = len(iterations) - 1
         elif o.refine is not None:
             used, converged, optimum, res, start = self._refine_trust_region(ctx, surfaces, res, iterations)

@@ -32,7 +32,11 @@ class Refinement:
     continued with the budget again when it beats the reference; the best simulated optimum wins
     (:mod:`workflows.search.multi_start`; 1: the surfaces' optimum only); ``refit_on_earlier``: the
     surfaces refitted on the simulations of every earlier step of the pipeline before the first search
-    and in every refit (pipeline order: deterministic)."""
+    and in every refit (pipeline order: deterministic); ``global_rounds``: rounds of the global stage
+    of each stage (objective and polish) after its trust regions, two simulations per round (the
+    surfaces' optimum over the whole space and an exploration design), a trust region of
+    ``global_budget`` simulations from the better when it beats the best simulated design
+    (:mod:`workflows.search.global_stage`; 0: none)."""
 
     max_error_pct: float = 0.5
     budget: int = 20
@@ -44,6 +48,8 @@ class Refinement:
     polish_budget: int = 20
     starts: int = 1
     refit_on_earlier: bool = False
+    global_rounds: int = 0
+    global_budget: int = 20
 
 
 @dataclass(frozen=True)
@@ -77,6 +83,9 @@ class RefinementSchema(StepOptions):
     starts: Annotated[integer(ge=1), Expected("a positive integer (1: the surfaces' optimum only)")] = (
         Refinement.starts)
     refit_on_earlier: Flag = Refinement.refit_on_earlier
+    global_rounds: Annotated[integer(ge=0, le=50), Expected("an integer from 0 (no global stage) to 50")] = (
+        Refinement.global_rounds)
+    global_budget: Budget = Refinement.global_budget
 
     @model_validator(mode="before")
     @classmethod

@@ -54,6 +54,7 @@ def polish_entry(o: OptimiseOptions, saved: Mapping[str, Any]) -> dict[str, Any]
                         "trust_region": it.get("trust_region")} for it in its],
         "source": p.get("source"),
         "starts": p.get("runs"),
+        "global_rounds": p.get("global_rounds"),
     }
 
 

@@ -82,15 +82,34 @@ class StartRunSummary:
 
 
 @dataclass(frozen=True)
+class GlobalRoundSummary:
+    """One round of a stage's global stage (:mod:`workflows.search.global_stage`): the simulated
+    objective of its two designs (the surfaces' optimum over the whole space, the exploration design),
+    whether the better beat the best simulated design, the trust region run from it (simulations,
+    convergence, its optimum's simulated objective; 0 / None: none) and whether the reported optimum
+    came from this round."""
+
+    optimum_objective: float | None
+    exploration_objective: float | None
+    improved: bool
+    trust_region_simulations: int
+    trust_region_converged: bool | None
+    trust_region_optimum_objective: float | None
+    won: bool
+
+
+@dataclass(frozen=True)
 class TrustRegionStart:
     """Where the reported optimum's trust region started: ``search`` (the first verified optimum),
     ``training data (STEP)`` or ``step STEP`` (a simulated design of an earlier step, with its
-    design and simulated objective); ``runs``: every trust region of the multi-start."""
+    design and simulated objective) or ``global stage (round k)``; ``runs``: every trust region of
+    the multi-start; ``global_rounds``: the rounds of the global stage (omitted: none ran)."""
 
     source: str
     design: dict[str, float] | None = omitted_if_none()
     simulated_objective: float | None = omitted_if_none()
     runs: list[StartRunSummary] | None = omitted_if_none()
+    global_rounds: list[GlobalRoundSummary] | None = omitted_if_none()
 
 
 @dataclass(frozen=True)
@@ -131,7 +150,8 @@ class Polish:
     whether the design moved, the simulations the polish added, whether its trust region converged
     (None: not refined), the designs before (the objective's optimum) and after, and every iteration;
     ``source``: where the trust region that found the reported design started (``objective
-    optimum`` or a simulated design the step could see), ``starts``: every trust region run."""
+    optimum``, a simulated design the step could see or ``global stage (round k)``), ``starts``:
+    every trust region run, ``global_rounds``: the rounds of the global stage (omitted: none ran)."""
 
     tie_break: list[str]
     tolerance: float
@@ -147,6 +167,7 @@ class Polish:
     iterations: list[PolishIteration] | None = omitted_if_none()
     source: str | None = omitted_if_none()
     starts: list[StartRunSummary] | None = omitted_if_none()
+    global_rounds: list[GlobalRoundSummary] | None = omitted_if_none()
 
 
 @dataclass(frozen=True)

@@ -15,12 +15,15 @@ from __future__ import annotations
 
 import math
 import textwrap
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.global_stage import exploration_design
+from workflows.search.lexicographic_trust import LexicographicGoal
+from workflows.search.tie_break import TieBreak
 from workflows.study import load_study
 
 A, B = (0.3, 0.6), (0.95, 0.05)
@@ -111,9 +114,23 @@ def test_exploration_design_trades_the_surfaces_value_against_the_distance():
     assert exploration_design(np.array([np.inf, 1.0, np.inf]), U, data, 1.0) == 1   # inf scores worst
 
 
+def test_the_polish_backs_off_its_limit_by_the_margin_at_most_half_the_slack():
+    """``limit_margin_pct``: the surfaces' limit of the polish is the simulated limit less that
+    percentage of the centre's objective, never more than half the centre's slack."""
+    tie = TieBreak(("g",), ("minimise",))
+    goal = LexicographicGoal("f", "minimise", tie, (), limit=102.0, scales=(1.0,), margin_pct=0.5)
+    assert goal.search_slack({"f": 100.0}) == pytest.approx(2.0 - 0.5)        # 0.5 % of 100
+    assert goal.search_slack({"f": 101.6}) == pytest.approx(0.4 - 0.2)        # half the slack 0.4
+    assert replace(goal, margin_pct=0.0).search_slack({"f": 100.0}) == pytest.approx(2.0)
+    up = LexicographicGoal("f", "maximise", tie, (), limit=98.0, scales=(1.0,), margin_pct=1.0)
+    assert up.search_slack({"f": 100.0}) == pytest.approx(2.0 - 1.0)          # maximised: below
+
+
 @pytest.mark.parametrize("option, value", [("global_rounds", "-1"), ("global_rounds", "1.5"),
                                            ("global_rounds", "two"), ("global_rounds", "51"),
-                                           ("global_budget", "0"), ("global_budget", "true")])
+                                           ("global_budget", "0"), ("global_budget", "true"),
+                                           ("limit_margin_pct", "-1"), ("limit_margin_pct", "60"),
+                                           ("limit_margin_pct", "half")])
 def test_bad_global_options_exit_2(tmp_path, capsys, option, value):
     from workflows.cli import main
 

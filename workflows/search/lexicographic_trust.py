@@ -38,7 +38,11 @@ def violates(simulated: Mapping[str, float], constraints: Sequence[OutputConstra
 class LexicographicGoal:
     """``limit``: the highest simulated objective accepted (in the study's sense: the lowest when
     maximised); ``scales``: the tie-break outputs' training ranges; ``sae``: the evolution strategy
-    of the global surface stage for a seed offset (None: SAE's defaults)."""
+    of the global surface stage for a seed offset (None: SAE's defaults); ``margin_pct``: the
+    back-off of the surfaces' limit, in percent of the centre's simulated objective (at most half the
+    centre's slack; 0: none): a candidate the surfaces put on the limit is refused in simulation
+    whenever their error there has the wrong sign, so the search keeps that far inside it (an inner
+    approximation of the constraint by the surfaces' accepted error)."""
 
     objective: str
     sense: str
@@ -47,6 +51,7 @@ class LexicographicGoal:
     limit: float
     scales: tuple[float, ...]
     sae: Callable[[int], SAE] | None = None
+    margin_pct: float = 0.0
 
     def _signed(self, value: float, sense: str) -> float:
         return -value if sense == "maximise" else value
@@ -54,6 +59,13 @@ class LexicographicGoal:
     def slack(self, simulated: Mapping[str, float]) -> float:
         """How far the simulated objective may still rise before the limit (>= 0 when within)."""
         return self._signed(self.limit, self.sense) - self._signed(simulated[self.objective], self.sense)
+
+    def search_slack(self, simulated: Mapping[str, float]) -> float:
+        """How far the surfaces' objective may rise above its value at a centre of these simulated
+        outputs: the slack less the back-off (``margin_pct``, at most half the slack)."""
+        slack = self.slack(simulated)
+        margin = self.margin_pct / 100.0 * abs(float(simulated[self.objective]))
+        return slack - min(margin, 0.5 * max(slack, 0.0))
 
     def tie_sum(self, values: Mapping[str, float]) -> float:
         return float(sum(self._signed(values[n], s) / sc
@@ -81,7 +93,7 @@ class LexicographicGoal:
         """The surfaces' lexicographic candidate in ``box`` from the simulated ``centre`` (global in
         the box; the SAE seeded with ``seed_offset``)."""
         scale = float(np.ptp(surfaces.surfaces_[self.objective].y_)) or 1.0
-        slack = max(self.slack(centre["simulated"]), 1e-9 * scale)
+        slack = max(self.search_slack(centre["simulated"]), 1e-9 * scale)
         x0 = np.clip(np.asarray(x_centre, float), box[0], box[1])
         sae = self.sae(seed_offset) if self.sae is not None else SAE(seed=1 + seed_offset)
         res = global_polish_on_surfaces(surfaces, box[0], box[1], self.objective, self.sense, self.tie,

@@ -326,7 +326,7 @@ class OptimiseStep(Step):
         out["limit"] = limit = float(its[0]["simulated"][o.objective] + sign * tol.value)
         goal = LexicographicGoal(o.objective, o.sense, o.tie_break, o.search.constraints, limit,
                                  tuple(training_range(surfaces, n) for n in o.tie_break.outputs),
-                                 o.search.sae)
+                                 o.search.sae, o.refine.limit_margin_pct if o.refine else 0.0)
         space = ctx.space
         if o.refine is None or o.refine.polish_budget == 0:
             x0 = space.as_vector(its[0]["design"])

@@ -54,7 +54,7 @@ def polish_merit(goal: LexicographicGoal, as_vector: Callable[[Mapping[str, floa
         pred = surfaces.predict(X)
         x_best = np.asarray(as_vector(best["design"]), float)
         at_best = sign * float(surfaces.predict(x_best[None])[goal.objective][0])
-        limit = at_best + max(goal.slack(best["simulated"]), 0.0)
+        limit = at_best + max(goal.search_slack(best["simulated"]), 0.0)
         value = np.zeros(len(X))
         for n, s, sc in zip(goal.tie.outputs, goal.tie.senses, goal.scales, strict=True):
             value += (-1.0 if s == "maximise" else 1.0) * np.asarray(pred[n], float) / sc

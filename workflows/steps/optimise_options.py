@@ -36,7 +36,9 @@ class Refinement:
     of each stage (objective and polish) after its trust regions, two simulations per round (the
     surfaces' optimum over the whole space and an exploration design), a trust region of
     ``global_budget`` simulations from the better when it beats the best simulated design
-    (:mod:`workflows.search.global_stage`; 0: none)."""
+    (:mod:`workflows.search.global_stage`; 0: none); ``limit_margin_pct``: the polish's surface
+    searches keep that far (percent of the centre's simulated objective, at most half its slack)
+    inside the objective's limit (:class:`workflows.search.lexicographic_trust.LexicographicGoal`)."""
 
     max_error_pct: float = 0.5
     budget: int = 20
@@ -50,6 +52,7 @@ class Refinement:
     refit_on_earlier: bool = False
     global_rounds: int = 0
     global_budget: int = 20
+    limit_margin_pct: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -86,6 +89,8 @@ class RefinementSchema(StepOptions):
     global_rounds: Annotated[integer(ge=0, le=50), Expected("an integer from 0 (no global stage) to 50")] = (
         Refinement.global_rounds)
     global_budget: Budget = Refinement.global_budget
+    limit_margin_pct: Annotated[real(ge=0.0, le=50.0), Expected("a percentage in [0, 50]")] = (
+        Refinement.limit_margin_pct)
 
     @model_validator(mode="before")
     @classmethod

@@ -4,6 +4,8 @@ over blades; the model is described in :mod:`simulators.rotorcraft.noise.rotor_s
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from simulators.rotorcraft.noise.bands import EXACT_HZ, N_BANDS
@@ -18,50 +20,62 @@ from simulators.rotorcraft.noise.source_frames import (
 KINEMATIC_VISCOSITY_M2_S = 1.46e-5  # air near sea level (ISA 15 C)
 
 
-def _a_min(a):
+class _Bound(NamedTuple):
+    """One BPM spectral bound: ``sqrt(circle - 886.788 x^2) - offset`` below ``x_low``, the line
+    ``line[0] x + line[1]`` up to ``x_high``, the cubic ``cubic[0] x^3 + ... + cubic[3]`` above."""
+
+    x_low: float
+    x_high: float
+    circle: float
+    offset: float
+    line: tuple[float, float]
+    cubic: tuple[float, float, float, float]
+
+
+class _Shape(NamedTuple):
+    """A BPM spectral shape: its two bounds and ``x0(R_c)``, ``low`` below R_c = 9.52e4, ``high``
+    above 8.57e5 and the parabola ``curvature (R_c - 8.57e5)^2 + high`` between."""
+
+    lower: _Bound
+    upper: _Bound
+    low: float
+    curvature: float
+    high: float
+
+
+# BPM (1989) spectral shape A (pressure and suction sides): A_min, A_max and a_0(R_c).
+_SHAPE_A = _Shape(
+    lower=_Bound(0.204, 0.244, 67.552, 8.219, (-32.665, 3.981), (-142.795, 103.656, -57.757, 6.006)),
+    upper=_Bound(0.13, 0.321, 67.552, 8.219, (-15.901, 1.098), (-4.669, 3.491, -16.699, 1.149)),
+    low=0.57, curvature=-9.57e-13, high=1.13,
+)
+# BPM (1989) spectral shape B (angle-of-attack contribution): B_min, B_max and b_0(R_c).
+_SHAPE_B = _Shape(
+    lower=_Bound(0.13, 0.145, 16.888, 4.109, (-83.607, 8.138), (-817.810, 355.210, -135.024, 10.619)),
+    upper=_Bound(0.10, 0.187, 16.888, 4.109, (-31.330, 1.854), (-80.541, 44.174, -39.381, 2.344)),
+    low=0.30, curvature=-4.48e-13, high=0.56,
+)
+
+
+def _bound(c: _Bound, x):
+    c3, c2, c1, c0 = c.cubic
     return np.where(
-        a < 0.204,
-        np.sqrt(np.maximum(67.552 - 886.788 * a * a, 0.0)) - 8.219,
-        np.where(a <= 0.244, -32.665 * a + 3.981, -142.795 * a**3 + 103.656 * a**2 - 57.757 * a + 6.006),
+        x < c.x_low,
+        np.sqrt(np.maximum(c.circle - 886.788 * x * x, 0.0)) - c.offset,
+        np.where(x <= c.x_high, c.line[0] * x + c.line[1], c3 * x**3 + c2 * x**2 + c1 * x + c0),
     )
 
 
-def _a_max(a):
-    return np.where(
-        a < 0.13,
-        np.sqrt(np.maximum(67.552 - 886.788 * a * a, 0.0)) - 8.219,
-        np.where(a <= 0.321, -15.901 * a + 1.098, -4.669 * a**3 + 3.491 * a**2 - 16.699 * a + 1.149),
-    )
-
-
-def _b_min(b):
-    return np.where(
-        b < 0.13,
-        np.sqrt(np.maximum(16.888 - 886.788 * b * b, 0.0)) - 4.109,
-        np.where(b <= 0.145, -83.607 * b + 8.138, -817.810 * b**3 + 355.210 * b**2 - 135.024 * b + 10.619),
-    )
-
-
-def _b_max(b):
-    return np.where(
-        b < 0.10,
-        np.sqrt(np.maximum(16.888 - 886.788 * b * b, 0.0)) - 4.109,
-        np.where(b <= 0.187, -31.330 * b + 1.854, -80.541 * b**3 + 44.174 * b**2 - 39.381 * b + 2.344),
-    )
-
-
-def _spectrum_a(st_ratio, rc):
-    a = np.abs(np.log10(st_ratio))
-    a0 = np.where(rc < 9.52e4, 0.57, np.where(rc <= 8.57e5, -9.57e-13 * (rc - 8.57e5) ** 2 + 1.13, 1.13))
-    ar = (-20.0 - _a_min(a0)) / (_a_max(a0) - _a_min(a0))
-    return _a_min(a) + ar * (_a_max(a) - _a_min(a))
-
-
-def _spectrum_b(st_ratio, rc):
-    b = np.abs(np.log10(st_ratio))
-    b0 = np.where(rc < 9.52e4, 0.30, np.where(rc <= 8.57e5, -4.48e-13 * (rc - 8.57e5) ** 2 + 0.56, 0.56))
-    br = (-20.0 - _b_min(b0)) / (_b_max(b0) - _b_min(b0))
-    return _b_min(b) + br * (_b_max(b) - _b_min(b))
+def _spectrum(shape: _Shape, st_ratio, rc):
+    """Spectral shape (dB) at Strouhal ratio ``st_ratio`` and chord Reynolds number ``rc``: BPM
+    (1989)'s interpolation between the two bounds, scaled to -20 dB at ``x0(R_c)``."""
+    x = np.abs(np.log10(st_ratio))
+    x0 = np.where(rc < 9.52e4, shape.low,
+                  np.where(rc <= 8.57e5, shape.curvature * (rc - 8.57e5) ** 2 + shape.high, shape.high))
+    lower0, upper0 = _bound(shape.lower, x0), _bound(shape.upper, x0)
+    ratio = (-20.0 - lower0) / (upper0 - lower0)
+    lower = _bound(shape.lower, x)
+    return lower + ratio * (_bound(shape.upper, x) - lower)
 
 
 def bpm_tbl_te_db(
@@ -110,9 +124,9 @@ def bpm_tbl_te_db(
     )
     f = np.asarray(frequency_hz, dtype=float)
     st_p, st_s = f * d_p / u, f * d_s / u
-    spl_p = 10.0 * np.log10(d_p * geom) + _spectrum_a(st_p / st1, rc) + k1 - 3.0 + dk1
-    spl_s = 10.0 * np.log10(d_s * geom) + _spectrum_a(st_s / st1_bar, rc) + k1 - 3.0
-    spl_a = 10.0 * np.log10(d_s * geom) + _spectrum_b(st_s / st2, rc) + k2
+    spl_p = 10.0 * np.log10(d_p * geom) + _spectrum(_SHAPE_A, st_p / st1, rc) + k1 - 3.0 + dk1
+    spl_s = 10.0 * np.log10(d_s * geom) + _spectrum(_SHAPE_A, st_s / st1_bar, rc) + k1 - 3.0
+    spl_a = 10.0 * np.log10(d_s * geom) + _spectrum(_SHAPE_B, st_s / st2, rc) + k2
     return 10.0 * np.log10(10.0 ** (0.1 * spl_p) + 10.0 ** (0.1 * spl_s) + 10.0 ** (0.1 * spl_a))
 
 

@@ -80,8 +80,10 @@ def _gains(constants: LBConstants, mach):
     return beta2, k_alpha, k_q
 
 
-def _lagged_rate(d_prev, rate_new, rate_old, dt, tau):
-    """Deficiency of a rate lagged by the time constant ``tau`` (LB 1989 impulsive recursion)."""
+def lagged_deficiency(d_prev, rate_new, rate_old, dt, tau):
+    """Deficiency of a quantity lagged by the time constant ``tau`` (``dt`` in the same time or
+    semi-chord units): the one-step recursion of Leishman & Beddoes (1989) for the impulsive rates and
+    for the lags of the normal force and the separation point."""
     return d_prev * np.exp(-dt / tau) + (rate_new - rate_old) * np.exp(-0.5 * dt / tau)
 
 
@@ -114,8 +116,8 @@ def attached_step(
     dq_dt = (q - state.q) / dt_s
     if impulsive == "compressible":
         t_i = chord_m * mach / speed  # c / a
-        d_a = _lagged_rate(state.d_alpha, dalpha_dt, state.dalpha_dt, dt_s, k_alpha * t_i)
-        d_q = _lagged_rate(state.d_q, dq_dt, state.dq_dt, dt_s, k_q * t_i)
+        d_a = lagged_deficiency(state.d_alpha, dalpha_dt, state.dalpha_dt, dt_s, k_alpha * t_i)
+        d_q = lagged_deficiency(state.d_q, dq_dt, state.dq_dt, dt_s, k_q * t_i)
         cn_ia = 4.0 * k_alpha * t_i / mach * (dalpha_dt - d_a)
         cn_iq = k_q * t_i / mach * (dq_dt - d_q)
         cn_i = cn_ia + cn_iq

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .aerofoil_constants import LBConstants
-from .lb_attached import AttachedState, attached_initial_state, attached_step, lift_slope
+from .lb_attached import AttachedState, attached_initial_state, attached_step, lagged_deficiency, lift_slope
 
 
 def separation_point(constants: LBConstants, alpha) -> np.ndarray:
@@ -107,10 +107,6 @@ def lb_initial_state(constants: LBConstants, alpha, mach, q=0.0) -> LBState:
     return LBState(att, cn_p, zero, f, zero, zero, zero, zero)
 
 
-def _lag(d_prev, new, old, ds, t):
-    return d_prev * np.exp(-ds / t) + (new - old) * np.exp(-0.5 * ds / t)
-
-
 def lb_step(
     constants: LBConstants, state: LBState, alpha, q, mach, speed_m_s, chord_m, dt_s,
     impulsive: str = "compressible", shed_wake: bool = True,
@@ -122,7 +118,7 @@ def lb_step(
                             shed_wake)
     ds = 2.0 * np.asarray(speed_m_s, dtype=float) * dt_s / chord_m
     cn_p = al.cn_circulatory + al.cn_impulsive
-    d_p = _lag(state.d_p, cn_p, state.cn_potential, ds, c.tp)
+    d_p = lagged_deficiency(state.d_p, cn_p, state.cn_potential, ds, c.tp)
     cn_prime = cn_p - d_p
     alpha_f = cn_prime / al.lift_slope + c.zero_lift_alpha_rad
     f_prime = separation_point(c, alpha_f)
@@ -133,7 +129,7 @@ def lb_step(
     passed = tau_v > c.tvl
     tf = np.where(passed, 0.5 * c.tf, c.tf)
     tv = np.where(passed, 0.5 * c.tv, c.tv)
-    d_f = _lag(state.d_f, f_prime, state.f_prime, ds, tf)
+    d_f = lagged_deficiency(state.d_f, f_prime, state.f_prime, ds, tf)
     f2 = np.clip(f_prime - d_f, 0.0, 1.0)
     k_n = ((1.0 + np.sqrt(f2)) / 2.0) ** 2
     a_e = al.alpha_e - c.zero_lift_alpha_rad

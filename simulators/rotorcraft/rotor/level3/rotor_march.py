@@ -126,19 +126,18 @@ class RotorModel:
         """Flap then lag modal coordinates per blade."""
         return self.modes.n_modes + (0 if self.lag_modes is None else self.lag_modes.n_modes)
 
+    def _flap_then_lag(self, name: str) -> np.ndarray:
+        """The modes' attribute ``name``, flap modes then lag modes (if any), in one array."""
+        sets = (self.modes,) if self.lag_modes is None else (self.modes, self.lag_modes)
+        return np.concatenate([getattr(m, name) for m in sets])
+
     @property
     def frequencies_rad_s(self) -> np.ndarray:
-        parts = [self.modes.frequencies_rad_s]
-        if self.lag_modes is not None:
-            parts.append(self.lag_modes.frequencies_rad_s)
-        return np.concatenate(parts)
+        return self._flap_then_lag("frequencies_rad_s")
 
     @property
     def damping_ratios(self) -> np.ndarray:
-        parts = [self.modes.damping_ratios]
-        if self.lag_modes is not None:
-            parts.append(self.lag_modes.damping_ratios)
-        return np.concatenate(parts)
+        return self._flap_then_lag("damping_ratios")
 
     def element_loads(self, q, qdot, psi_b, controls: Controls, flow: WindTunnelCondition, lam_i,
                       section_state=None, dt: float = 0.0):

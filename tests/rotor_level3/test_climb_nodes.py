@@ -7,12 +7,9 @@ in-plane speed) from pure momentum theory, the part of the level-1 model a wake 
 Peters-He does not share; a kink at level flight, flat in climb. Interpolated by the deck's own
 quadratic B-spline on the Bo105 level-1 axis; no trims."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from simulators.rotorcraft.aircraft import load_aircraft
 from simulators.rotorcraft.rotor.level1 import rotor_deck as level1_deck
 from simulators.rotorcraft.rotor.level1.inflow import glauert_induced_ratio, induced_ratio
 from simulators.rotorcraft.rotor.level3.performance_deck import (
@@ -21,9 +18,8 @@ from simulators.rotorcraft.rotor.level3.performance_deck import (
     correction_indices,
     hover_inflow_ratio,
 )
+from tests.rotor_level3.bo105_rotor import AIRCRAFT
 
-ROOT = Path(__file__).resolve().parents[2]
-AIRCRAFT = load_aircraft(ROOT / "studies/aircraft/bo105.yaml")
 AXES = level1_deck.deck_axes(AIRCRAFT)
 LC = AXES["lc"]
 LAMBDA_H = hover_inflow_ratio(AXES["cw"])

@@ -14,27 +14,17 @@ rev across it. ``gamma / 8`` is the Lock number's flap damping on the march's ow
 march without rates."""
 
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from simulators.rotorcraft.aircraft import load_aircraft
 from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
-from simulators.rotorcraft.rotor.level3.flap_modes import rigid_flap_mode
-from simulators.rotorcraft.rotor.level3.rotor_march import (
-    Controls,
-    WindTunnelCondition,
-    initial_state,
-    march,
-    rotor_model,
-)
+from simulators.rotorcraft.rotor.level3.rotor_march import Controls, WindTunnelCondition, initial_state, march
+from tests.rotor_level3.bo105_rotor import BO105, rigid_model
 
-ROOT = Path(__file__).resolve().parents[2]
-BO105 = load_aircraft(ROOT / "studies/aircraft/bo105.yaml").main_rotor
 ROTOR = dataclasses.replace(BO105, hinge_offset=0.0, flap_spring_N_m_per_rad=0.0)
 GRID = rotor_grid(ROTOR, n_radial=16, n_azimuth=72)
-MODEL = rotor_model(ROTOR, rigid_flap_mode(ROTOR, GRID.r), GRID.r, GRID.weight, GRID.lifting)
+MODEL = rigid_model(ROTOR, GRID)
 DENSITY = 1.225
 
 

@@ -2,36 +2,19 @@
 aerofoil with constants so far): attached-flow trim beside the quasi-steady one, and dynamic stall
 confined to the retreating side at high thrust and advance ratio."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from simulators.rotorcraft.aircraft import load_aircraft
 from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
 from simulators.rotorcraft.rotor.level3.aerofoil_constants import load_lb_constants
-from simulators.rotorcraft.rotor.level3.flap_modes import rigid_flap_mode
-from simulators.rotorcraft.rotor.level3.rotor_march import (
-    Controls,
-    WindTunnelCondition,
-    initial_state,
-    march,
-    rotor_model,
-)
+from simulators.rotorcraft.rotor.level3.rotor_march import Controls, initial_state, march
 from simulators.rotorcraft.rotor.level3.section_models import LBSections
 from simulators.rotorcraft.rotor.level3.wind_tunnel_trim import TrimTargets, wind_tunnel_trim
+from tests.rotor_level3.bo105_rotor import BO105, flow, rigid_model
 
-BO105 = load_aircraft(Path(__file__).resolve().parents[2] / "studies" / "aircraft" / "bo105.yaml").main_rotor
 GRID = rotor_grid(BO105, n_radial=12, n_azimuth=72)
-MODES = rigid_flap_mode(BO105, GRID.r)
-QS = rotor_model(BO105, MODES, GRID.r, GRID.weight, GRID.lifting)
-LB = rotor_model(BO105, MODES, GRID.r, GRID.weight, GRID.lifting,
-                 sections=LBSections(load_lb_constants("naca0012"), BO105.section))
-
-
-def flow(mu, shaft_deg, lam):
-    a = np.radians(shaft_deg)
-    return WindTunnelCondition(mu * np.cos(a), 0.0, mu * np.sin(a), lam, 1.225, 340.3)
+QS = rigid_model(BO105, GRID)
+LB = rigid_model(BO105, GRID, sections=LBSections(load_lb_constants("naca0012"), BO105.section))
 
 
 @pytest.mark.slow

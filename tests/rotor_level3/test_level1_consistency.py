@@ -3,54 +3,17 @@ and quasi-steady aerodynamics reproduce level 1's harmonic-balance rotor (power 
 within 0.2 deg) in wind-tunnel trim. Level 1 (rotor/level1/blade_element.py with the flap equations of
 rotor/level1/trim.py) is solved here by its own harmonic balance."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from scipy.optimize import fsolve
 
-from simulators.rotorcraft.aircraft import load_aircraft
-from simulators.rotorcraft.rotor.level1.blade_element import main_rotor_loads, rotor_grid
-from simulators.rotorcraft.rotor.level3.flap_modes import rigid_flap_mode
-from simulators.rotorcraft.rotor.level3.rotor_march import (
-    Controls,
-    WindTunnelCondition,
-    initial_state,
-    march,
-    rotor_model,
-)
+from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
+from simulators.rotorcraft.rotor.level3.rotor_march import Controls, initial_state, march
 from simulators.rotorcraft.rotor.level3.wind_tunnel_trim import TrimTargets, wind_tunnel_trim
+from tests.rotor_level3.bo105_rotor import BO105, flow, level1, level1_trim, rigid_model
 
-ROOT = Path(__file__).resolve().parents[2]
-BO105 = load_aircraft(ROOT / "studies" / "aircraft" / "bo105.yaml").main_rotor
 GRID = rotor_grid(BO105, n_radial=12, n_azimuth=72)
-RHO, SOUND = 1.225, 340.3
-
-
-def flow(mu, shaft_deg, lam):
-    """Wind-tunnel flow at shaft angle of attack ``shaft_deg`` (positive nose up, air entering the disc
-    from below; negative = shaft tilted forward, a propulsive rotor): the hub moves along +z (down the
-    shaft) at mu sin(alpha_s)."""
-    a = np.radians(shaft_deg)
-    return WindTunnelCondition(mu * np.cos(a), 0.0, mu * np.sin(a), lam, RHO, SOUND)
-
-
-def level1(x, f: WindTunnelCondition):
-    """Level-1 loads and harmonic-balance flap residuals at controls and flapping ``x`` (6)."""
-    one = lambda v: np.array([v])  # noqa: E731
-    th0, th1c, th1s, b0, b1c, b1s = x
-    loads = main_rotor_loads(
-        BO105, GRID, theta0=one(th0), theta1c=one(th1c), theta1s=one(th1s), beta0=one(b0),
-        beta1c=one(b1c), beta1s=one(b1s), lambda_i=one(f.induced_inflow), mu_x=one(f.mu_x),
-        mu_y=one(f.mu_y), mu_z=one(f.mu_z), density_kg_m3=one(RHO), speed_of_sound_m_s=one(SOUND))
-    i2 = BO105.blade_flap_inertia_kg_m2 * BO105.omega_rad_s**2
-    lb2 = BO105.flap_frequency_sq
-    flap = np.array([lb2 * b0 - loads.flap_moment_0[0] / i2, (lb2 - 1) * b1c - loads.flap_moment_1c[0] / i2,
-                     (lb2 - 1) * b1s - loads.flap_moment_1s[0] / i2])
-    return flap, loads
-
-
-MODEL = rotor_model(BO105, rigid_flap_mode(BO105, GRID.r), GRID.r, GRID.weight, GRID.lifting)
+MODEL = rigid_model(BO105, GRID)
 
 
 def test_march_at_fixed_controls_matches_level1_flapping_and_loads():
@@ -58,8 +21,8 @@ def test_march_at_fixed_controls_matches_level1_flapping_and_loads():
     within 0.02 deg) and thrust and torque agree within 0.5 %."""
     f = flow(0.2, -5.0, 0.02)
     th = (np.radians(8.0), np.radians(1.0), np.radians(-4.0))
-    beta = fsolve(lambda b: level1((*th, *b), f)[0], [0.05, 0.0, 0.0], xtol=1e-12)
-    _, loads = level1((*th, *beta), f)
+    beta = fsolve(lambda b: level1(GRID, (*th, *b), f)[0], [0.05, 0.0, 0.0], xtol=1e-12)
+    _, loads = level1(GRID, (*th, *beta), f)
     res = march(MODEL, Controls(*th), f, initial_state(MODEL), n_revs=8)
     assert res.periodicity < 1e-4
     assert np.degrees([res.beta0_rad, res.beta1c_rad, res.beta1s_rad]) == pytest.approx(
@@ -78,12 +41,8 @@ def test_wind_tunnel_trim_reproduces_level1(mu, shaft_deg, lam, thrust):
     near-zero power would not be a meaningful tolerance)."""
     f = flow(mu, shaft_deg, lam)
 
-    def residual(x):
-        flap, loads = level1(x, f)
-        return np.concatenate([flap, [(loads.thrust_N[0] - thrust) / thrust, x[4], x[5]]])
-
-    x = fsolve(residual, [0.12, 0.0, 0.0, 0.05, 0.0, 0.0], xtol=1e-12)
-    power_1 = level1(x, f)[1].torque_N_m[0] * BO105.omega_rad_s
+    x = level1_trim(GRID, thrust, f)
+    power_1 = level1(GRID, x, f)[1].torque_N_m[0] * BO105.omega_rad_s
     sol = wind_tunnel_trim(MODEL, f, TrimTargets(thrust), Controls(0.12, 0.0, 0.0), initial_state(MODEL))
     controls = np.degrees([sol.controls.theta0_rad, sol.controls.theta1c_rad, sol.controls.theta1s_rad])
     assert controls == pytest.approx(np.degrees(x[:3]), abs=0.2)

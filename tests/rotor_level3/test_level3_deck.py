@@ -5,12 +5,11 @@ trim; cache keys separate the rotor models and the fuselage settings, and leave 
 as it was. A small deck (3 level-3 nodes along the advance ratio) keeps this to seconds."""
 
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from simulators.rotorcraft.aircraft import Level3Options, load_aircraft
+from simulators.rotorcraft.aircraft import Level3Options
 from simulators.rotorcraft.atmosphere import isa
 from simulators.rotorcraft.deck_cache import definition_hash
 from simulators.rotorcraft.model_selection import ModelChoice, select_models
@@ -23,11 +22,10 @@ from simulators.rotorcraft.rotor.level3.performance_deck import (
     level1_view,
 )
 from simulators.rotorcraft.units import G0_M_S2
+from tests.rotor_level3.bo105_rotor import AIRCRAFT, ROOT
 
-ROOT = Path(__file__).resolve().parents[2]
-BO105 = load_aircraft(ROOT / "studies/aircraft/bo105.yaml")
 # elastic blade (2 chapter-3 flap modes): level 3 then differs from level 1, so the increment matters
-LEVEL3 = dataclasses.replace(BO105, rotor_model="level3",
+LEVEL3 = dataclasses.replace(AIRCRAFT, rotor_model="level3",
                              rotor_level3=Level3Options(flap_modes=2, radial_stations=10, steps_per_rev=48))
 MASS_KG = 2200.0
 ALTITUDE_M = level1_deck.REFERENCE_ALTITUDE_M   # the deck's density: nodes are physical conditions here
@@ -56,7 +54,7 @@ def small_deck():
 def _conditions(mu):
     mu = np.atleast_1d(mu)
     n = mu.size
-    return (np.full(n, MASS_KG), mu * BO105.main_rotor.tip_speed_m_s, np.zeros(n), np.full(n, ALTITUDE_M),
+    return (np.full(n, MASS_KG), mu * AIRCRAFT.main_rotor.tip_speed_m_s, np.zeros(n), np.full(n, ALTITUDE_M),
             np.zeros(n), np.zeros(n), np.full(n, np.inf))
 
 
@@ -69,7 +67,7 @@ def test_deck_is_level3_at_its_nodes_and_close_between(small_deck):
     looked_up = deck.lookup(*_conditions(mu))
     assert deck.last_direct == 0
     direct = level3_trim_conditions(LEVEL3, *_conditions(mu))
-    level1 = level1_deck.trim_conditions(BO105, *_conditions(mu))
+    level1 = level1_deck.trim_conditions(AIRCRAFT, *_conditions(mu))
     assert direct["feasible"].all() and looked_up["feasible"].all()
     power = looked_up["power_required_W"] / direct["power_required_W"] - 1
     # the elastic level-3 rotor differs from level 1 by more than the deck's error: the test can fail
@@ -116,21 +114,21 @@ def test_an_unconverged_level3_trim_is_infeasible_with_its_reason_never_nan(monk
 def test_cache_keys_separate_rotor_models_and_fuselage_settings():
     geometry = ROOT / "studies/aircraft/bo105-fuselage.yaml"
     on = ModelChoice(fuselage_interference=True, fuselage_geometry_file=geometry)
-    interference = select_models(BO105, on)
-    level3 = select_models(BO105, ModelChoice(rotor_model="level3"))
+    interference = select_models(AIRCRAFT, on)
+    level3 = select_models(AIRCRAFT, ModelChoice(rotor_model="level3"))
     # the level-1 deck's key: the aircraft data as before (no rotor-model or fuselage entries)
-    plain = dataclasses.asdict(BO105)
+    plain = dataclasses.asdict(AIRCRAFT)
     for key in ("source_file", "engine_file", "name", "rotor_model", "rotor_level3", "fuselage_interference",
                 "fuselage_geometry"):
         plain.pop(key)
-    assert BO105.definition() == plain
+    assert AIRCRAFT.definition() == plain
     # the level-3 deck corrects the very level-1 deck a level-1 mission flies
     assert definition_hash(level1_deck._definition(level1_view(level3), "free-air")) == definition_hash(
-        level1_deck._definition(BO105, "free-air"))
+        level1_deck._definition(AIRCRAFT, "free-air"))
     keys = {definition_hash(a.definition()) for a in (
-        BO105, interference, level3, dataclasses.replace(level3, rotor_level3=Level3Options(flap_modes=2)),
+        AIRCRAFT, interference, level3, dataclasses.replace(level3, rotor_level3=Level3Options(flap_modes=2)),
         select_models(level3, on))}
     assert len(keys) == 5
     # switching the interference off again gives the plain aircraft's key back
     off = select_models(interference, ModelChoice(fuselage_interference=False))
-    assert definition_hash(off.definition()) == definition_hash(BO105.definition())
+    assert definition_hash(off.definition()) == definition_hash(AIRCRAFT.definition())

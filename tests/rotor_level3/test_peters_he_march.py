@@ -2,35 +2,19 @@
 -> element inflow, every step), trimmed in the wind tunnel, against Glauert's momentum inflow and beside
 level 1 with the Drees longitudinal inflow gradient (an independent empirical inflow model)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
-from scipy.optimize import brentq, fsolve
+from scipy.optimize import brentq
 
-from simulators.rotorcraft.aircraft import load_aircraft
-from simulators.rotorcraft.rotor.level1.blade_element import main_rotor_loads, rotor_grid
-from simulators.rotorcraft.rotor.level3.flap_modes import rigid_flap_mode
+from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
 from simulators.rotorcraft.rotor.level3.inflow_models import PetersHeCoupling
 from simulators.rotorcraft.rotor.level3.peters_he import peters_he_inflow
-from simulators.rotorcraft.rotor.level3.rotor_march import (
-    Controls,
-    WindTunnelCondition,
-    initial_state,
-    rotor_model,
-)
+from simulators.rotorcraft.rotor.level3.rotor_march import Controls, initial_state
 from simulators.rotorcraft.rotor.level3.wind_tunnel_trim import TrimTargets, wind_tunnel_trim
+from tests.rotor_level3.bo105_rotor import BO105, RHO, flow, level1_trim, rigid_model
 
-BO105 = load_aircraft(Path(__file__).resolve().parents[2] / "studies" / "aircraft" / "bo105.yaml").main_rotor
 GRID = rotor_grid(BO105, n_radial=12, n_azimuth=72)
-MODEL = rotor_model(BO105, rigid_flap_mode(BO105, GRID.r), GRID.r, GRID.weight, GRID.lifting)
-RHO, SOUND = 1.225, 340.3
-
-
-def flow(mu, shaft_deg, lam):
-    """Shaft angle of attack ``shaft_deg`` positive nose up (as in test_level1_consistency)."""
-    a = np.radians(shaft_deg)
-    return WindTunnelCondition(mu * np.cos(a), 0.0, mu * np.sin(a), lam, RHO, SOUND)
+MODEL = rigid_model(BO105, GRID)
 
 
 def test_trapezoidal_step_settles_on_the_steady_solution():
@@ -42,25 +26,6 @@ def test_trapezoidal_step_settles_on_the_steady_solution():
         states = ph.step_trapezoidal(states, tau, 0.2, 0.01, 2 * np.pi / 72)
     steady = ph.steady_states(tau, 0.2, 0.01)
     assert np.max(np.abs(states - steady)) < 1e-6 * np.max(np.abs(steady))
-
-
-def level1_drees(thrust, f, lam, drees):
-    """Level-1 wind-tunnel trim (thrust, TPP normal to the shaft) with uniform or Drees inflow."""
-    one = lambda v: np.array([v])  # noqa: E731
-    i2 = BO105.blade_flap_inertia_kg_m2 * BO105.omega_rad_s**2
-    lb2 = BO105.flap_frequency_sq
-
-    def residual(x):
-        th0, th1c, th1s, b0, b1c, b1s = x
-        loads = main_rotor_loads(
-            BO105, GRID, theta0=one(th0), theta1c=one(th1c), theta1s=one(th1s), beta0=one(b0),
-            beta1c=one(b1c), beta1s=one(b1s), lambda_i=one(lam), mu_x=one(f.mu_x), mu_y=one(0.0),
-            mu_z=one(f.mu_z), density_kg_m3=one(RHO), speed_of_sound_m_s=one(SOUND), drees=drees)
-        flap = [lb2 * b0 - loads.flap_moment_0[0] / i2, (lb2 - 1) * b1c - loads.flap_moment_1c[0] / i2,
-                (lb2 - 1) * b1s - loads.flap_moment_1s[0] / i2]
-        return np.array([*flap, (loads.thrust_N[0] - thrust) / thrust, b1c, b1s])
-
-    return fsolve(residual, [0.12, 0, 0, 0.05, 0, 0], xtol=1e-12)[:3]
 
 
 @pytest.mark.slow
@@ -83,5 +48,5 @@ def test_peters_he_march_mean_inflow_power_and_lateral_cyclic():
     uniform = wind_tunnel_trim(MODEL, fu, TrimTargets(thrust), Controls(0.12, 0.0, 0.0), initial_state(MODEL))
     assert 1.0 < sol.result.power_W / uniform.result.power_W < 1.10
     shift_l3 = sol.controls.theta1c_rad - uniform.controls.theta1c_rad
-    shift_l1 = level1_drees(thrust, fu, lam_g, True)[1] - level1_drees(thrust, fu, lam_g, False)[1]
+    shift_l1 = level1_trim(GRID, thrust, fu, drees=True)[1] - level1_trim(GRID, thrust, fu)[1]
     assert shift_l1 > 0 and 0.5 < shift_l3 / shift_l1 < 2.0

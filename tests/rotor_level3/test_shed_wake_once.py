@@ -14,13 +14,11 @@ counted-twice case lags the chosen one by a second two-dimensional shed-wake lag
 
 import dataclasses
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.special import hankel2
 
-from simulators.rotorcraft.aircraft import load_aircraft
 from simulators.rotorcraft.rotor.level1.blade_element import rotor_grid
 from simulators.rotorcraft.rotor.level3.aerofoil_constants import load_lb_constants
 from simulators.rotorcraft.rotor.level3.flap_modes import rigid_flap_mode
@@ -35,9 +33,8 @@ from simulators.rotorcraft.rotor.level3.rotor_march import (
     rotor_model,
 )
 from simulators.rotorcraft.rotor.level3.section_models import LBSections, QuasiSteadySections, lb_sections_for
+from tests.rotor_level3.bo105_rotor import BO105
 
-ROOT = Path(__file__).resolve().parents[2]
-BO105 = load_aircraft(ROOT / "studies" / "aircraft" / "bo105.yaml").main_rotor
 GRID = rotor_grid(BO105, n_radial=10, n_azimuth=48)
 STIFF = rigid_flap_mode(BO105, GRID.r)
 STIFF = dataclasses.replace(STIFF, frequencies_rad_s=STIFF.frequencies_rad_s * 20.0)

@@ -14,6 +14,11 @@ from pydantic import model_validator
 from simulators.rotorcraft.units import DEG_TO_RAD, RPM_TO_RAD_S
 from simulators.schema_types import NonEmptyText, Schema, input_error, integer, real
 
+#: ranges shared by the rotor blades' sections and the rotors (the same quantity, stated once)
+LiftSlope = real(1.0, 8.0)
+ProfileDrag = real(gt=0.0, le=0.05)
+InducedPowerFactor = real(1.0, 1.5)
+
 
 def _limits(lo: float, hi: float) -> Any:
     return tuple[real(lo, hi), real(lo, hi)]
@@ -91,8 +96,8 @@ class Inflow(Schema):
 
 class Aerofoil(_Angles):
     _ANGLES = {"stall_alpha": True}
-    lift_slope_per_rad: real(1.0, 8.0)
-    cd0: real(gt=0.0, le=0.05)
+    lift_slope_per_rad: LiftSlope
+    cd0: ProfileDrag
     cd1: real(-0.5, 0.5) = 0.0
     cd2: real(0.0, 5.0) = 0.0
     stall_alpha_deg: real(5.0, 25.0) | None = None
@@ -127,7 +132,7 @@ class MainRotor(_RotorSpeed, _Angles):
     flap_spring_N_m_per_rad: real(0.0, 1e8)
     blade_flap_inertia_kg_m2: real(gt=0.0, le=1e6)
     tip_loss_factor: real(0.85, 1.0)
-    induced_power_factor: real(1.0, 1.5)
+    induced_power_factor: InducedPowerFactor
     shaft_tilt_deg: real(-10.0, 15.0) | None = None
     shaft_tilt_rad: real(-10.0 * DEG_TO_RAD, 15.0 * DEG_TO_RAD) | None = None
     hub_x_m: real(-5.0, 5.0)
@@ -150,9 +155,9 @@ class TailRotor(_RotorSpeed):
     radius_m: real(0.1, 5.0)
     n_blades: integer(2, 14)
     chord_m: real(0.01, 1.0)
-    lift_slope_per_rad: real(1.0, 8.0)
-    cd0: real(gt=0.0, le=0.05)
-    induced_power_factor: real(1.0, 1.5)
+    lift_slope_per_rad: LiftSlope
+    cd0: ProfileDrag
+    induced_power_factor: InducedPowerFactor
     arm_m: real(0.5, 30.0)
     height_m: real(-5.0, 10.0)
     fin_blockage: real(0.0, 0.5)

@@ -12,6 +12,10 @@ from simulators.rotorcraft.engine.maps import GENERIC_SHAPES
 from simulators.schema_types import NonEmptyText, Schema, Text, input_error, real
 
 MapShape = Literal[tuple(sorted(GENERIC_SHAPES))]  # type: ignore[valid-type]
+#: the range of each fraction, the same for every component that has it
+PressureLoss = real(0.0, 0.3)
+IsentropicEfficiency = real(0.3, 1.0)
+MechanicalEfficiency = real(0.5, 1.0)
 
 
 class DesignPoint(Schema):
@@ -23,7 +27,7 @@ class DesignPoint(Schema):
 
 
 class Intake(Schema):
-    pressure_loss: real(0.0, 0.3)
+    pressure_loss: PressureLoss
     ram_recovery: real(0.0, 1.0)
 
 
@@ -31,32 +35,31 @@ class Compressor(Schema):
     name: Text | int
     map: MapShape
     pressure_ratio: real(gt=1.0, le=40.0)
-    isentropic_efficiency: real(0.3, 1.0)
+    isentropic_efficiency: IsentropicEfficiency
 
 
 class Spool(Schema):
-    mechanical_efficiency: real(0.5, 1.0)
+    mechanical_efficiency: MechanicalEfficiency
     speed_limit_rel: real(0.8, 1.5)
 
 
 class Combustor(Schema):
-    pressure_loss: real(0.0, 0.3)
+    pressure_loss: PressureLoss
     efficiency: real(0.5, 1.0)
     fuel_lhv_MJ_per_kg: real(10.0, 130.0)
     ngv_cooling_fraction: real(0.0, 0.3)
 
 
 class Turbine(Schema):
-    isentropic_efficiency: real(0.3, 1.0)
+    isentropic_efficiency: IsentropicEfficiency
 
 
-class PowerTurbine(Schema):
-    isentropic_efficiency: real(0.3, 1.0)
-    mechanical_efficiency: real(0.5, 1.0)
+class PowerTurbine(Turbine):
+    mechanical_efficiency: MechanicalEfficiency
 
 
 class Exhaust(Schema):
-    pressure_loss: real(0.0, 0.3)
+    pressure_loss: PressureLoss
 
 
 class RatingEntry(Schema):

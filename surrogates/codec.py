@@ -38,6 +38,25 @@ class CodecError(ValueError):
     """Content that this codec refuses to decode (or an object it cannot encode); one-line message."""
 
 
+#: what :func:`python_scalar` returns for a value that is not a scalar
+NOT_SCALAR = object()
+
+
+def python_scalar(obj: Any) -> Any:
+    """``obj`` as a Python scalar if it is one: ``None``, a bool, a text, an int or a float, numpy's
+    bool, integer and floating scalars converted to the Python type (floats possibly non-finite);
+    :data:`NOT_SCALAR` for anything else."""
+    if obj is None or isinstance(obj, (bool, str)):
+        return obj
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        return float(obj)
+    return NOT_SCALAR
+
+
 def class_name(cls: type) -> str:
     """``module:QualName`` of a class."""
     return f"{cls.__module__}:{cls.__qualname__}"
@@ -50,15 +69,11 @@ def encode(obj: Any) -> tuple[Any, dict[str, np.ndarray]]:
 
 
 def _encode(obj: Any, arrays: dict[str, np.ndarray]) -> Any:
-    if obj is None or isinstance(obj, (bool, str)):
-        return obj
-    if isinstance(obj, (int, np.integer)) and not isinstance(obj, np.bool_):
-        return int(obj)
-    if isinstance(obj, np.bool_):
-        return bool(obj)
-    if isinstance(obj, (float, np.floating)):
-        value = float(obj)
-        return value if math.isfinite(value) else {"$": "float", "value": repr(value)}
+    value = python_scalar(obj)
+    if value is not NOT_SCALAR:
+        if isinstance(value, float) and not math.isfinite(value):
+            return {"$": "float", "value": repr(value)}
+        return value
     if isinstance(obj, np.ndarray):
         if obj.dtype.kind not in _ARRAY_KINDS:
             raise CodecError(f"cannot store an array of dtype {obj.dtype} (numeric or text arrays only)")

@@ -26,7 +26,7 @@ import numpy as np
 from pydantic import BaseModel
 
 from simulators.errors import InputError
-from surrogates.codec import CodecError
+from surrogates.codec import NOT_SCALAR, CodecError, python_scalar
 from surrogates.persistence import load_document, read_document, save
 from workflows.step_timing import WorkCount
 from workflows.steps.base import Step, StepContext
@@ -51,14 +51,9 @@ def canonical_json(value: Any) -> str:
 
 
 def _canonical(value: Any) -> Any:
-    if value is None or isinstance(value, (bool, str)):
-        return value
-    if isinstance(value, (int, np.integer)) and not isinstance(value, np.bool_):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    if isinstance(value, (float, np.floating)):
-        return float(value) if math.isfinite(value) else repr(float(value))
+    scalar = python_scalar(value)
+    if scalar is not NOT_SCALAR:
+        return repr(scalar) if isinstance(scalar, float) and not math.isfinite(scalar) else scalar
     if isinstance(value, np.ndarray):
         data = np.ascontiguousarray(value)
         return {"sha256": hashlib.sha256(data.tobytes()).hexdigest(), "dtype": str(data.dtype),

@@ -1,5 +1,6 @@
 """Speed of the fuselage source-panel model (issue 14 targets): the panel solve of about 2 000 panels
-(self-influence, LU factorisation, one onset flow) in at most 1 s, the perturbation field at 10 000
+(self-influence, LU factorisation, one onset flow) in at most 1 s, full N x N and split by the
+body's mirror symmetry (mirror_solve.py; with and without sideslip), the perturbation field at 10 000
 rotor-disc points in at most 0.2 s (direct panel sums and the treecode, with the treecode's error
 against the exact panel sum), and the cost of a cached condition (a back-substitution plus the
 field at a rotor grid) per call. Prints wall and CPU times (best of 3), their ratios to the targets and,
@@ -47,10 +48,13 @@ def main() -> None:
     reference = np.random.default_rng(0).random((10_000, 2_000))
     line("reference: sqrt over 10 000 x 2 000 doubles", best_of(lambda: np.sqrt(reference)), None)
     onset = np.array([1.0, 0.0, 0.05])
+    sideslip = np.array([1.0, -0.09, 0.05])
     for name, mesh in (("sphere", cube_sphere(18)), ("ROBIN", robin_mesh(44, 44))):
         _ = mesh.centroid_m, mesh.diameter_m, mesh.second_moment_m4, mesh.edge_normals  # geometry, untimed
-        line(f"{name}: panel solve, {mesh.n_panels} panels (exact, from scratch)",
-             best_of(lambda m=mesh: PanelSolver(m).solve(onset)), 1.0)
+        for label, symmetry, wind in (("full N x N", False, onset), ("mirror split, sideslip 0", True, onset),
+                                      ("mirror split, sideslip 5 deg", True, sideslip)):
+            line(f"{name}: panel solve, {mesh.n_panels} panels, {label}",
+                 best_of(lambda m=mesh, s=symmetry, w=wind: PanelSolver(m, symmetry=s).solve(w)), 1.0)
     flow = FuselageFlow(mesh, np.array([0.7, 0.0, 0.32]), 1.014)
     alpha_f, alpha_s = np.radians(-0.5), np.radians(-3.0)
     flow.unit_solutions()

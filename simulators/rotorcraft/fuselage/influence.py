@@ -195,6 +195,22 @@ class SelfInfluence:
         return out
 
 
+def normal_matrix_rows(mesh: PanelMesh, rows: np.ndarray, near_ratio: float = NEAR_RATIO,
+                       far_ratio: float = FAR_RATIO) -> np.ndarray:
+    """Rows ``rows`` of the tangency matrix n_i . v_ij (len(rows), N) at unit strengths, the same zones
+    as :meth:`SelfInfluence.normal_matrix` (for a solve that needs only some rows: mirror_solve.py)."""
+    c, normal = mesh.centroid_m, mesh.normal
+    p, n_rows = c[rows], normal[rows]
+    _, _, inv3, (pi, pj) = next(_point_source_blocks(mesh, p, far_ratio, chunk=len(rows) * mesh.n_panels))
+    out = n_rows @ c.T
+    out *= -1.0
+    out += np.einsum("ij,ij->i", n_rows, p)[:, None]
+    out *= inv3
+    out *= (mesh.area_m2 / FOUR_PI)[None, :]
+    out[pi, pj] = np.einsum("kj,kj->k", _close_velocity(mesh, pj, p[pi], near_ratio), n_rows[pi])
+    return out
+
+
 def velocity_matrix(mesh: PanelMesh, points: np.ndarray, near_ratio: float = NEAR_RATIO) -> np.ndarray:
     """Velocity (M, 3, N) at M points per unit strength of each of the N panels: the exact closed form
     within ``near_ratio`` panel diameters, point source plus quadrupole beyond (every pair; for the

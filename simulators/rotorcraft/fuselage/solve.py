@@ -23,6 +23,7 @@ import scipy.linalg
 
 from simulators.rotorcraft.fuselage.influence import SelfInfluence, induced_velocity
 from simulators.rotorcraft.fuselage.mesh import PanelMesh
+from simulators.rotorcraft.fuselage.mirror_solve import MirrorLU, mirror_partners
 from simulators.rotorcraft.fuselage.treecode import clusters_of, tree_velocity
 
 SOLUTIONS = ("exact", "explicit")
@@ -36,7 +37,12 @@ class SourceSolution:
     sigma: np.ndarray
     onset_m_s: np.ndarray
     solution: str
-    influence: SelfInfluence
+    solver: PanelSolver
+
+    @property
+    def influence(self) -> SelfInfluence:
+        """The body's self-influence (built on first use: the mirror solve needs only half its rows)."""
+        return self.solver.influence
 
     @cached_property
     def surface_velocity_m_s(self) -> np.ndarray:
@@ -73,18 +79,40 @@ def onset_per_panel(mesh: PanelMesh, onset_m_s: np.ndarray) -> np.ndarray:
 
 class PanelSolver:
     """One panelled body: its self-influence and (for ``exact``) the LU factors of the tangency matrix,
-    computed once and reused for every onset flow (each new condition costs a back-substitution)."""
+    computed once and reused for every onset flow (each new condition costs a back-substitution).
 
-    def __init__(self, mesh: PanelMesh) -> None:
+    A body found mirror-symmetric about y = 0 (:func:`.mirror_solve.mirror_partners`) is solved as its
+    symmetric and antisymmetric halves (:class:`.mirror_solve.MirrorLU`, the same strengths to rounding);
+    ``symmetry=False`` forces the full N x N factorisation (``symmetric`` says which is used)."""
+
+    def __init__(self, mesh: PanelMesh, symmetry: bool = True) -> None:
         self.mesh = mesh
         self._influence: SelfInfluence | None = None
+        self._partner = mirror_partners(mesh) if symmetry else None
         self._lu = None
+
+    @property
+    def symmetric(self) -> bool:
+        """True when the solve uses the mirror split (a symmetric mesh and ``symmetry`` on)."""
+        return self._partner is not None
 
     @property
     def influence(self) -> SelfInfluence:
         if self._influence is None:
             self._influence = SelfInfluence.build(self.mesh)
         return self._influence
+
+    def _solve_tangency(self, rhs: np.ndarray, trans: int = 0) -> np.ndarray:
+        """A x = rhs (or A^T x = rhs) with the tangency matrix A, factorised on first use."""
+        if self._lu is None:
+            if self._partner is not None:
+                self._lu = MirrorLU(self.mesh, self._partner)
+            else:
+                self._lu = scipy.linalg.lu_factor(self.influence.normal_matrix(), overwrite_a=True,
+                                                  check_finite=False)
+        if isinstance(self._lu, MirrorLU):
+            return self._lu.solve(rhs, trans)
+        return scipy.linalg.lu_solve(self._lu, rhs, trans=trans, check_finite=False)
 
     def solve(self, onset_m_s: np.ndarray, solution: str = "exact") -> SourceSolution:
         """Source strengths for the onset flow (uniform vector or per-panel (N, 3))."""
@@ -93,14 +121,8 @@ class PanelSolver:
         mesh = self.mesh
         onset = onset_per_panel(mesh, onset_m_s)
         rhs = -np.einsum("ij,ij->i", onset, mesh.normal)
-        if solution == "exact":
-            if self._lu is None:
-                self._lu = scipy.linalg.lu_factor(self.influence.normal_matrix(), overwrite_a=True,
-                                                  check_finite=False)
-            sigma = scipy.linalg.lu_solve(self._lu, rhs, check_finite=False)
-        else:
-            sigma = rhs
-        return SourceSolution(mesh, sigma, onset, solution, self.influence)
+        sigma = self._solve_tangency(rhs) if solution == "exact" else rhs
+        return SourceSolution(mesh, sigma, onset, solution, self)
 
     def response(self, field_matrix: np.ndarray, solution: str = "exact") -> np.ndarray:
         """``F A^-1`` (M, N) for a field matrix ``F`` (M, N; a field quantity at M points per unit
@@ -109,11 +131,7 @@ class PanelSolver:
         new onset costs one (M, N) product (an adjoint solve, A^T X = F^T, once per field matrix)."""
         if solution == "explicit":
             return np.asarray(field_matrix, dtype=float)
-        if self._lu is None:
-            self._lu = scipy.linalg.lu_factor(self.influence.normal_matrix(), overwrite_a=True,
-                                              check_finite=False)
-        transposed = np.asarray(field_matrix, float).T
-        return scipy.linalg.lu_solve(self._lu, transposed, trans=1, check_finite=False).T
+        return self._solve_tangency(np.asarray(field_matrix, float).T, trans=1).T
 
 
 def solve_sources(mesh: PanelMesh, onset_m_s: np.ndarray, solution: str = "exact") -> SourceSolution:

@@ -54,7 +54,7 @@ def _bisect(centroids: np.ndarray, index: np.ndarray, leaf_size: int) -> list[np
     return _bisect(centroids, order[:half], leaf_size) + _bisect(centroids, order[half:], leaf_size)
 
 
-def _mirror_partners(centroids: np.ndarray) -> np.ndarray | None:
+def mirror_partners(centroids: np.ndarray) -> np.ndarray | None:
     """Index of every centroid's mirror image in y = 0, or None when the body is not symmetric."""
     from scipy.spatial import cKDTree
 
@@ -77,7 +77,7 @@ class PanelClusters:
         """Clusters by bisection; a body symmetric about y = 0 gets mirror-image clusters, so that the
         field of a symmetric flow stays symmetric to rounding (the tests of the thesis' symmetry)."""
         c = mesh.centroid_m
-        mirror = _mirror_partners(c)
+        mirror = mirror_partners(c)
         if mirror is None:
             sets = _bisect(c, np.arange(mesh.n_panels), leaf_size)
         else:

@@ -3,7 +3,13 @@ velocity perturbations on the rotor disc (Goulos 2012, ch. 5; source-panel model
 as the thesis' normalised components (Eq. 5.11) along the longitudinal line through the hub (Y = 0) and
 across the disc at chosen stations (default x/R = -0.69 and +0.69, the thesis' X = 0 and 1.4 m lines).
 
-``--json`` prints one object: ``condition``, ``panels``, ``solution``, ``longitudinal`` (``x_over_R``,
+``--wake [momentum|disc]`` (with a flyable aircraft file, ``--fuselage-geometry FILE`` and ``--mass-kg``)
+trims level flight at level 1 with the rotor wake on the body at its fixed point and draws that
+condition with the trim's wake (workflows/fuselage_wake.py); the trim replaces ``--incidence-deg``,
+``--sideslip-deg``, ``--disc-incidence-deg``, ``--downwash-m-s``, ``--wake-skew-deg`` and ``--solution``.
+
+``--json`` prints one object: ``condition``, ``panels``, ``solution``, ``wake`` (None, or the model,
+inflow, fixed-point ``passes``, ``changes``, ``converged`` and the ``trim``), ``longitudinal`` (``x_over_R``,
 ``u_bar``, ``v_bar``, ``w_bar``), ``lateral`` (one per station: ``x_over_R``, ``y_over_R`` and the
 components), ``w_bar_harmonics`` (mean, 1c and 1s of w_bar round r = 0.75 R, azimuth from the tail
 towards starboard) and ``solve_s``. ``--plot F.png`` draws disc maps and the lines.
@@ -20,6 +26,7 @@ import numpy as np
 
 from simulators.errors import InputError
 from simulators.rotorcraft.units import DEG_TO_RAD, KT_TO_M_S
+from workflows.fuselage_wake import FROM_FILE, WAKE_MODELS, check_wake_options
 
 LINE_POINTS = 21   # x/R = -1 .. 1 in steps of 0.1
 LATERAL_POINTS = 11
@@ -33,8 +40,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         description=__doc__.split("\n\n")[0]))
     parser.add_argument("aircraft", help="aircraft or geometry YAML with a fuselage_geometry section")
     parser.add_argument("--airspeed-kt", type=float, required=True, help="free-stream speed")
-    parser.add_argument("--incidence-deg", type=float, required=True, help="fuselage incidence (nose up +)")
+    parser.add_argument("--incidence-deg", type=float, default=None,
+                        help="fuselage incidence (nose up +); required unless --wake")
     parser.add_argument("--sideslip-deg", type=float, default=0.0, help="sideslip (wind from starboard +)")
+    parser.add_argument("--wake", nargs="?", const=FROM_FILE, default=None, metavar="momentum|disc",
+                        help="trim at level 1 with the rotor wake on the body at its fixed point (the "
+                             "aircraft file's rotor_wake, or the model named) and draw that condition")
+    parser.add_argument("--fuselage-geometry", default=None, metavar="FILE.yaml",
+                        help="with --wake: the fuselage_geometry section of this file")
+    parser.add_argument("--mass-kg", type=float, default=None, help="with --wake: the mass (default MTOW)")
     parser.add_argument("--disc-incidence-deg", type=float, default=None,
                         help="disc (tip-path-plane) incidence; default incidence minus the shaft tilt")
     parser.add_argument("--solution", choices=("exact", "explicit"), default=None,
@@ -53,6 +67,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _check(args: argparse.Namespace) -> list[float]:
     if not 0.0 < args.airspeed_kt <= 400.0:
         raise InputError(None, "--airspeed-kt", "a speed above 0 and at most 400 kt", got=args.airspeed_kt)
+    if args.wake not in (None, FROM_FILE, *WAKE_MODELS):
+        raise InputError(None, "--wake", "momentum | disc, or no value (the aircraft file's rotor_wake)",
+                         got=args.wake)
+    check_wake_options(args)
     for name in ("incidence_deg", "sideslip_deg", "disc_incidence_deg"):
         value = getattr(args, name)
         if value is not None and not -30.0 <= value <= 30.0:
@@ -76,24 +94,18 @@ def _check(args: argparse.Namespace) -> list[float]:
 
 def compute(args: argparse.Namespace) -> dict:
     """The perturbation lines and harmonics of one condition as a JSON-ready dict."""
-    import dataclasses
-
-    from simulators.rotorcraft.fuselage.config import load_fuselage_interference
+    from workflows.fuselage_wake import trimmed_wake
 
     stations = _check(args)
-    config = load_fuselage_interference(args.aircraft)
-    if config.geometry is None:
-        raise InputError(args.aircraft, "fuselage_geometry", "a fuselage_geometry section")
-    geometry = config.geometry
-    if args.solution is not None:
-        geometry = dataclasses.replace(geometry, solution=args.solution)
-    flow = geometry.flow()
+    summary = None
+    if args.wake is not None:
+        t = trimmed_wake(args)
+        geometry, flow, speed, summary = t.geometry, t.flow, t.speed_m_s, t.summary
+        alpha_f, beta, alpha_s, wake = t.alpha_f_rad, t.beta_rad, t.alpha_s_rad, t.wake
+    else:
+        geometry, flow, speed, alpha_f, beta, alpha_s = _condition(args)
+        wake = _wake(args, speed, alpha_s)
     radius = geometry.rotor_radius_m
-    speed = args.airspeed_kt * KT_TO_M_S
-    alpha_f, beta = args.incidence_deg * DEG_TO_RAD, args.sideslip_deg * DEG_TO_RAD
-    alpha_s = (alpha_f - geometry.shaft_tilt_rad if args.disc_incidence_deg is None
-               else args.disc_incidence_deg * DEG_TO_RAD)
-    wake = _wake(args, speed, alpha_s)
     start = time.perf_counter()
     x = np.linspace(-1.0, 1.0, LINE_POINTS)
     line = flow.disc_perturbation(x * radius, 0 * x, speed, alpha_f, beta, alpha_s, wake)
@@ -109,12 +121,12 @@ def compute(args: argparse.Namespace) -> dict:
     return {
         "file": str(args.aircraft), "body": geometry.body, "panels": flow.mesh.n_panels,
         "solution": geometry.solution, "rotor_radius_m": radius,
-        "condition": {"airspeed_m_s": speed, "incidence_deg": args.incidence_deg,
-                      "sideslip_deg": args.sideslip_deg, "disc_incidence_deg": alpha_s / DEG_TO_RAD,
+        "condition": {"airspeed_m_s": speed, "incidence_deg": alpha_f / DEG_TO_RAD,
+                      "sideslip_deg": beta / DEG_TO_RAD, "disc_incidence_deg": alpha_s / DEG_TO_RAD,
                       "downwash_m_s": wake.downwash_m_s if wake else None,
                       "wake_skew_deg": wake.skew_rad / DEG_TO_RAD if wake else None,
-                      "panels_under_wake": int(flow.under_wake(alpha_f, beta, alpha_s, wake.skew_rad).sum())
-                      if wake else 0},
+                      "panels_under_wake": _under_wake(flow, alpha_f, beta, alpha_s, wake)},
+        "wake": summary,
         "longitudinal": {"x_over_R": x.tolist(), **_components(line)},
         "lateral": lateral,
         "w_bar_harmonics": {"r_over_R": 0.75, "mean": float(ring.mean()),
@@ -123,6 +135,33 @@ def compute(args: argparse.Namespace) -> dict:
         "solve_s": solve_s,
         "_flow": (flow, speed, alpha_f, beta, alpha_s, wake),
     }
+
+
+def _condition(args: argparse.Namespace):
+    """Geometry, flow, speed (m/s) and angles (rad) of the command line's condition."""
+    import dataclasses
+
+    from simulators.rotorcraft.fuselage.config import load_fuselage_interference
+
+    config = load_fuselage_interference(args.aircraft)
+    if config.geometry is None:
+        raise InputError(args.aircraft, "fuselage_geometry", "a fuselage_geometry section")
+    geometry = config.geometry
+    if args.solution is not None:
+        geometry = dataclasses.replace(geometry, solution=args.solution)
+    alpha_f = args.incidence_deg * DEG_TO_RAD
+    alpha_s = (alpha_f - geometry.shaft_tilt_rad if args.disc_incidence_deg is None
+               else args.disc_incidence_deg * DEG_TO_RAD)
+    return (geometry, geometry.flow(), args.airspeed_kt * KT_TO_M_S, alpha_f, args.sideslip_deg * DEG_TO_RAD,
+            alpha_s)
+
+
+def _under_wake(flow, alpha_f: float, beta: float, alpha_s: float, wake) -> int:
+    if wake is None:
+        return 0
+    if hasattr(wake, "panels_under_wake"):
+        return wake.panels_under_wake
+    return int(flow.under_wake(alpha_f, beta, alpha_s, wake.skew_rad).sum())
 
 
 def _wake(args: argparse.Namespace, speed: float, alpha_s: float):
@@ -160,6 +199,13 @@ def run(args: argparse.Namespace) -> int:
               f"solution; V = {c['airspeed_m_s']:.2f} m/s, fuselage {c['incidence_deg']:.2f} deg, sideslip "
               f"{c['sideslip_deg']:.2f} deg, disc {c['disc_incidence_deg']:.2f} deg; R = "
               f"{result['rotor_radius_m']:.3f} m; first condition {result['solve_s']:.2f} s\n")
+    if result["wake"] is not None:
+        w, t = result["wake"], result["wake"]["trim"]
+        out.write(f"level-1 trim with the rotor wake ({w['model']} development, {w['inflow']} inflow) at its "
+                  f"fixed point: {w['passes']} passes, last change {w['changes'][-1]:.1e}; "
+                  f"{t['mass_kg']:.0f} kg, pitch {t['pitch_deg']:+.2f} deg, collective "
+                  f"{t['collective_deg']:.2f} deg, main rotor {t['main_rotor_power_kW']:.1f} kW, "
+                  f"mu {t['advance_ratio']:.3f}\n")
     if c["downwash_m_s"] is not None:
         out.write(f"rotor wake: downwash {c['downwash_m_s']:.2f} m/s, skew {c['wake_skew_deg']:.1f} deg, "
                   f"{c['panels_under_wake']} panels under the wake\n")

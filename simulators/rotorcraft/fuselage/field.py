@@ -33,7 +33,8 @@ class DiscField:
     rotor models read per blade element at no panel cost."""
 
     def __init__(self, flow: FuselageFlow, speed_m_s: float, alpha_f_rad: float, beta_rad: float,
-                 alpha_s_rad: float, wake: RotorWake | None, grid: tuple[int, int] = DISC_GRID) -> None:
+                 alpha_s_rad: float, wake: RotorWake | PanelWake | None,
+                 grid: tuple[int, int] = DISC_GRID) -> None:
         from scipy.interpolate import RegularGridInterpolator
 
         self.radius_m = flow.radius_m
@@ -66,6 +67,21 @@ class RotorWake:
 
     downwash_m_s: float
     skew_rad: float
+
+
+@dataclass(frozen=True, eq=False)
+class PanelWake:
+    """A rotor wake given as its onset at every panel centroid (``onset_m_s`` (N, 3), geometry axes,
+    m/s; e.g. a trimmed rotor's non-uniform downwash, :func:`.wake.wake_onset`), with its mean
+    downwash (positive down) and skew from the disc normal for the report."""
+
+    onset_m_s: np.ndarray
+    downwash_m_s: float
+    skew_rad: float
+
+    @property
+    def panels_under_wake(self) -> int:
+        return int(np.any(self.onset_m_s != 0.0, axis=1).sum())
 
 
 def solid_angle_sum(mesh: PanelMesh, points_m: np.ndarray) -> np.ndarray:
@@ -154,8 +170,11 @@ class FuselageFlow:
         return self._cache[key]
 
     def disc_field(self, speed_m_s: float, alpha_f_rad: float, beta_rad: float = 0.0,
-                   alpha_s_rad: float = 0.0, wake: RotorWake | None = None) -> DiscField:
-        """The cached :class:`DiscField` of one condition (tabulated once per condition)."""
+                   alpha_s_rad: float = 0.0, wake: RotorWake | PanelWake | None = None) -> DiscField:
+        """The cached :class:`DiscField` of one condition (tabulated once per condition; a
+        :class:`PanelWake` is not cached, its onset being no part of the key)."""
+        if isinstance(wake, PanelWake):
+            return DiscField(self, speed_m_s, alpha_f_rad, beta_rad, alpha_s_rad, wake)
         values = (speed_m_s, alpha_f_rad, beta_rad, alpha_s_rad,
                   wake.downwash_m_s / speed_m_s if wake else 0.0, wake.skew_rad if wake else 0.0)
         key = ("disc",) + tuple(float(f"{v:.{CACHE_DIGITS}g}") for v in values)
@@ -165,11 +184,13 @@ class FuselageFlow:
 
     def perturbation_geometry(self, points_m: np.ndarray, speed_m_s: float, alpha_f_rad: float,
                               beta_rad: float = 0.0, alpha_s_rad: float = 0.0,
-                              wake: RotorWake | None = None) -> np.ndarray:
+                              wake: RotorWake | PanelWake | None = None) -> np.ndarray:
         """Perturbation velocity (M, 3, m/s) in geometry axes at M points given in geometry axes."""
         stream = speed_m_s * wind_to_geometry(alpha_f_rad, beta_rad)[:, 0]
         sigma = sum(stream[k] * sol.sigma for k, sol in enumerate(self.unit_solutions()))
-        if wake is not None and wake.downwash_m_s != 0.0:
+        if isinstance(wake, PanelWake):
+            sigma = sigma + self.solver.solve(wake.onset_m_s, self.solution).sigma
+        elif wake is not None and wake.downwash_m_s != 0.0:
             sol = self.wake_solution(alpha_f_rad, beta_rad, alpha_s_rad, wake.skew_rad)
             sigma = sigma + wake.downwash_m_s * sol.sigma
         # the flow is linear in the strengths: one field evaluation of the combined strengths
@@ -177,7 +198,7 @@ class FuselageFlow:
 
     def disc_perturbation(self, x_m: np.ndarray, y_m: np.ndarray, speed_m_s: float, alpha_f_rad: float,
                           beta_rad: float = 0.0, alpha_s_rad: float = 0.0,
-                          wake: RotorWake | None = None) -> np.ndarray:
+                          wake: RotorWake | PanelWake | None = None) -> np.ndarray:
         """The thesis' (u_bar, v_bar, w_bar) (Eq. 5.11; shape (..., 3)) at disc points (x, y) from the
         hub: perturbation velocity / free-stream speed in disc axes (u_bar downstream, w_bar up-wash)."""
         shape = np.broadcast_shapes(np.shape(x_m), np.shape(y_m))
@@ -188,7 +209,7 @@ class FuselageFlow:
 
     def hub_axes_perturbation(self, points_hub_m: np.ndarray, speed_m_s: float, alpha_f_rad: float,
                               beta_rad: float = 0.0, alpha_s_rad: float = 0.0,
-                              wake: RotorWake | None = None) -> np.ndarray:
+                              wake: RotorWake | PanelWake | None = None) -> np.ndarray:
         """(u, v, w)/V (M, 3) in the rotor's hub (shaft) axes, x forward, y starboard, z down, at M
         points given in those axes (origin at the hub): the function the rotor models call."""
         points_disc = np.atleast_2d(np.asarray(points_hub_m, dtype=float)) @ DISC_TO_HUB

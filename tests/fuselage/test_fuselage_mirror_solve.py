@@ -48,11 +48,11 @@ def test_zero_sideslip_factorises_only_the_symmetric_half():
     mesh = robin_mesh(20, 16)
     split = PanelSolver(mesh)
     sigma = split.solve(_onset(-3.0, 0.0)).sigma
-    assert not split._lu.antisymmetric_factorised
+    assert not split.mirror_factors.antisymmetric_factorised
     reference = PanelSolver(mesh, symmetry=False).solve(_onset(-3.0, 0.0)).sigma
     assert np.abs(sigma - reference).max() <= 1e-10 * np.abs(reference).max()
     split.solve(_onset(-3.0, 4.0))
-    assert split._lu.antisymmetric_factorised
+    assert split.mirror_factors.antisymmetric_factorised
 
 
 def test_panels_on_the_plane_of_symmetry():
@@ -60,7 +60,7 @@ def test_panels_on_the_plane_of_symmetry():
     split = PanelSolver(mesh)
     onset = np.array([1.0, -0.3, 0.2])
     sigma = split.solve(onset).sigma
-    assert split.symmetric and len(split._lu.selfs) == 4 * 7
+    assert split.symmetric and len(split.mirror_factors.selfs) == 4 * 7
     reference = PanelSolver(mesh, symmetry=False).solve(onset).sigma
     assert np.abs(sigma - reference).max() <= 1e-10 * np.abs(reference).max()
 

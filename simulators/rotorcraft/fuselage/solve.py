@@ -97,6 +97,11 @@ class PanelSolver:
         return self._partner is not None
 
     @property
+    def mirror_factors(self) -> MirrorLU | None:
+        """The split factors once the exact solve has run on a symmetric body (None before or else)."""
+        return self._lu if isinstance(self._lu, MirrorLU) else None
+
+    @property
     def influence(self) -> SelfInfluence:
         if self._influence is None:
             self._influence = SelfInfluence.build(self.mesh)

@@ -15,12 +15,8 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
-def geometry(tmp_path_factory):
-    path = tmp_path_factory.mktemp("geo") / "bo105-small.yaml"
-    text = (ROOT / "studies/aircraft/bo105-fuselage.yaml").read_text()
-    path.write_text(text.replace("panels_along: 40", "panels_along: 24").replace("panels_around: 32",
-                                                                                   "panels_around: 20"))
-    return load_fuselage_interference(path).geometry
+def geometry(small_geometry_file):
+    return load_fuselage_interference(small_geometry_file).geometry
 
 
 def test_level1_inflow_matches_the_hub_axes_field(geometry):

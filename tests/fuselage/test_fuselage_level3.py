@@ -20,11 +20,8 @@ MU = np.array([0.1, 0.3])
 
 
 @pytest.fixture(scope="module")
-def trims(tmp_path_factory):
-    geometry = tmp_path_factory.mktemp("geo") / "bo105-small.yaml"
-    text = (ROOT / "studies/aircraft/bo105-fuselage.yaml").read_text()
-    geometry.write_text(text.replace("panels_along: 40", "panels_along: 24").replace("panels_around: 32",
-                                                                                     "panels_around: 20"))
+def trims(small_geometry_file):
+    geometry = small_geometry_file
     base = dataclasses.replace(load_aircraft(ROOT / "studies/aircraft/bo105.yaml"),
                                rotor_level3=Level3Options(flap_modes=0, radial_stations=10, steps_per_rev=48))
     off = select_models(base, ModelChoice(rotor_model="level3"))

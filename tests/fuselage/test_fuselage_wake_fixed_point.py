@@ -59,15 +59,6 @@ def test_tabulated_disc_inflow_interpolates_a_first_harmonic_and_its_mean():
 
 
 @pytest.fixture(scope="module")
-def small_geometry_file(tmp_path_factory):
-    path = tmp_path_factory.mktemp("geo") / "bo105-small.yaml"
-    text = (ROOT / "studies/aircraft/bo105-fuselage.yaml").read_text()
-    path.write_text(text.replace("panels_along: 40", "panels_along: 24").replace("panels_around: 32",
-                                                                                   "panels_around: 20"))
-    return path
-
-
-@pytest.fixture(scope="module")
 def aircraft_pair(small_geometry_file):
     from simulators.rotorcraft.aircraft import load_aircraft
     from simulators.rotorcraft.model_selection import ModelChoice, select_models

@@ -273,6 +273,13 @@ class KrigingSurface(Surface):
         """Whether every output column is predicted by :mod:`surrogates.kriging_predictor`."""
         return all(p is not None for p in self.predictors_)
 
+    @property
+    def gradient_available(self) -> bool:
+        """A single-output surface whose batch predictor has the gradient (``constant`` / ``linear``
+        regression), or one predicted through SMT (its ``predict_derivatives``)."""
+        p = self.predictors_[0]
+        return self.y_.ndim == 1 and (p is None or p.poly in ("constant", "linear"))
+
     def predict_gradient(self, X: np.ndarray) -> np.ndarray:
         """d mean / d design at designs ``X`` (n, d) of a single-output surface: (n, d), in output
         units per design unit (SMT's ``predict_derivatives`` through the unit-cube scaling)."""

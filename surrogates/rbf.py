@@ -16,6 +16,7 @@ import numpy as np
 from scipy.interpolate import RBFInterpolator
 from scipy.spatial.distance import cdist
 
+from surrogates.rbf_gradient import gradient_available, rbf_gradient
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
 from surrogates.threads import training_threads
@@ -111,6 +112,18 @@ class RBFSurface(Surface):
         """Predicted outputs at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``."""
         u = to_unit(X, self.lower_, self.upper_)
         return self.model_(u)
+
+    @property
+    def gradient_available(self) -> bool:
+        """A single-output interpolant without neighbour restriction (:mod:`surrogates.rbf_gradient`)."""
+        return self.y_.ndim == 1 and gradient_available(getattr(self, "model_", None))
+
+    def predict_gradient(self, X: np.ndarray) -> np.ndarray:
+        """d prediction / d design (n, d) at designs ``X`` (n, d) (:mod:`surrogates.rbf_gradient`)."""
+        if not self.gradient_available:
+            raise ValueError("predict_gradient needs a single-output RBF without neighbours")
+        u = to_unit(X, self.lower_, self.upper_)
+        return rbf_gradient(self.model_, u) / (self.upper_ - self.lower_)
 
     def loo_predictions(self, *, max_points: int | None = None, seed: int = 0) -> np.ndarray:
         """Leave-one-out predictions at the training points: closed form (Rippa 1999) for ``smoothing

@@ -4,7 +4,8 @@
 - ``fit(X, y)`` on designs ``X`` (n, d) in design units and outputs ``y`` (n,) or (n, m); returns self;
 - learned attributes end in ``_``: ``lower_``/``upper_`` (the unit-cube scaling box), ``X_unit_``,
   ``y_``, ``n_features_in_``, ``warnings_`` (per output column, ``None`` or a note on the fit);
-- ``predict(X)``; ``loo_predictions(max_points=, seed=)``: leave-one-out predictions at the training
+- ``predict(X)``; ``predict_gradient(X)`` where ``gradient_available`` (the analytic gradient of the
+  mean, single output); ``loo_predictions(max_points=, seed=)``: leave-one-out predictions at the training
   points (NaN where not computed); ``hyperparameters()``: the learned hyper-parameters (empty for a
   method that learns none); ``refit(X, y)``: a new surface on other data with those hyper-parameters
   kept; ``to_data()`` / ``from_data(data)``: the fitted surface as data (training data, options and
@@ -57,6 +58,16 @@ class Surface(ABC):
     @abstractmethod
     def predict(self, X: np.ndarray) -> np.ndarray:
         """Predicted outputs at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``."""
+
+    @property
+    def gradient_available(self) -> bool:
+        """Whether :meth:`predict_gradient` gives the analytic gradient of the mean (a method that has
+        none leaves this False, and its searches take differences of :meth:`predict`)."""
+        return False
+
+    def predict_gradient(self, X: np.ndarray) -> np.ndarray:
+        """d mean / d design (n, d) at designs ``X`` (n, d) of a single-output surface."""
+        raise NotImplementedError(f"{type(self).__name__} has no analytic gradient")
 
     @abstractmethod
     def loo_predictions(self, *, max_points: int | None = None, seed: int = 0) -> np.ndarray:

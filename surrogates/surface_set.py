@@ -208,6 +208,18 @@ class SurfaceSet:
             return np.zeros((X.shape[0], 0))
         return np.column_stack([np.asarray(self.surfaces_[n].predict(X), dtype=float).ravel() for n in names])
 
+    def gradients_available(self, names: tuple[str, ...] | list[str]) -> bool:
+        """Whether every surface of ``names`` has an analytic gradient (``Surface.gradient_available``)."""
+        return all(self.surfaces_[n].gradient_available for n in names)
+
+    def gradient_matrix(self, X: np.ndarray, names: tuple[str, ...] | list[str]) -> np.ndarray:
+        """d prediction / d design of ``names`` at ``X``: (n, len(names), d)."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        if not names:
+            return np.zeros((X.shape[0], 0, X.shape[1]))
+        return np.stack([np.asarray(self.surfaces_[n].predict_gradient(X), dtype=float) for n in names],
+                        axis=1)
+
     def refit(
         self,
         X: np.ndarray,

@@ -35,6 +35,7 @@ class HybridResult:
             "sae_converged": self.sae.converged,
             "sqp_success": self.sqp.success,
             "sqp_message": self.sqp.message,
+            "sqp_gradients": self.sqp.gradients,
         }
 
 

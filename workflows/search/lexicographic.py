@@ -75,6 +75,12 @@ def lexicographic_polish(problem: Problem, i: int, x0: np.ndarray, *, tol: float
         f, _ = problem.evaluate(X)
         return 1.0 + ((f[:, others] - f0[others]) / scale[others]).sum(axis=1)
 
+    def lex_gradients(X):  # the chain rule through obj and cons (the limit is a constant)
+        df, dg = problem.jacobians(X)
+        d_obj = (df[:, others] / scale[others][None, :, None]).sum(axis=1, keepdims=True)
+        return d_obj, np.concatenate([df[:, i : i + 1] / scale[i], dg], axis=1)
+
+    grads = lex_gradients if problem.gradients is not None else None
     x, reached, stages = x0, None, []
     start = float(obj(x0[None])[0])
     for delta in deltas(tol):
@@ -84,7 +90,8 @@ def lexicographic_polish(problem: Problem, i: int, x0: np.ndarray, *, tol: float
             f, g = problem.evaluate(X)
             return np.column_stack([(f[:, i] - limit) / scale[i], g])
 
-        lex = Problem(problem.lower, problem.upper, obj, cons, n_constr=1 + problem.n_constr)
+        lex = Problem(problem.lower, problem.upper, obj, cons, n_constr=1 + problem.n_constr,
+                      gradients=grads)
         res = slsqp(lex, x, tol=1e-10, max_restarts=1, feasibility_tol=0.1 * delta,
                     time_limit_s=time_limit_s)
         stages.append((delta, res.message))
@@ -93,9 +100,14 @@ def lexicographic_polish(problem: Problem, i: int, x0: np.ndarray, *, tol: float
         x, reached = res.x, delta
     if back and reached is not None:  # back onto the minimum set of f_i, from the polished design
         fx = problem.evaluate(x[None])[0][0, i]
+        def back_gradients(X):
+            df, dg = problem.jacobians(X)
+            return df[:, i : i + 1] / scale[i], dg
+
         single = Problem(problem.lower, problem.upper,
                          lambda X: 1.0 + (problem.evaluate(X)[0][:, i] - fx) / scale[i],
-                         problem.constraints, problem.n_constr)
+                         problem.constraints, problem.n_constr,
+                         gradients=back_gradients if problem.gradients is not None else None)
         back = slsqp(single, x, tol=1e-12, max_restarts=2, feasibility_tol=1e-9, time_limit_s=time_limit_s)
         stages.append((0.0, back.message))
         if back.feasible and back.f <= 1.0:

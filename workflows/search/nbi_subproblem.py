@@ -26,7 +26,7 @@ from scipy.optimize import Bounds, NonlinearConstraint, minimize
 
 from workflows.search.deadline import Deadline, DeadlineExceeded
 from workflows.search.problem import Problem
-from workflows.search.sqp import BatchedDifferences
+from workflows.search.sqp import AnalyticDerivatives, BatchedDifferences
 
 
 @dataclass(frozen=True)
@@ -76,6 +76,25 @@ class _Subproblem:
         slack = self.target[None, :] + t[:, None] * self.normal[None, :] - fbar
         return np.hstack([-t[:, None], slack, -g])
 
+    def jacobian(self, z: np.ndarray) -> np.ndarray:
+        """d values / dz (1 + k + m, n + 1) at one ``z`` from the problem's analytic Jacobians:
+        ``d(-t) = -e_t``; ``d slack = [-dF/du / span, normal]``; ``d(-g) = [-dg/du, 0]``."""
+        u = z[: self.n]
+        df, dg = self.problem.jacobians(self.problem.from_unit(u[None]))
+        du = self.problem.upper - self.problem.lower
+        out = np.zeros((1 + self.k + dg.shape[1], self.n + 1))
+        out[0, self.n] = -1.0
+        out[1 : 1 + self.k, : self.n] = -df[0] * du / self.span[:, None]
+        out[1 : 1 + self.k, self.n] = self.normal
+        out[1 + self.k :, : self.n] = -dg[0] * du
+        return out
+
+    def derivatives(self):
+        """Values and Jacobians of :meth:`values`: analytic where the problem has gradients."""
+        if self.problem.gradients is None:
+            return BatchedDifferences(self.values)
+        return AnalyticDerivatives(self.values, self.jacobian)
+
     def feasible_t(self, u: np.ndarray) -> float:
         """The largest ``t`` at which design ``u`` satisfies the NBIm inequalities."""
         fbar = self.fbar(np.asarray(u)[None])[0][0]
@@ -89,7 +108,7 @@ class _Subproblem:
 
 
 def _slsqp(sp: _Subproblem, z0: np.ndarray, s: SubproblemSettings, deadline: Deadline):
-    diff = BatchedDifferences(sp.values)
+    diff = sp.derivatives()
     value, jac = deadline.wrap(diff.value), deadline.wrap(diff.jac)
     cons = [{"type": "ineq", "fun": lambda z: value(z)[1:], "jac": lambda z: jac(z)[1:]}]
     bounds = [(0.0, 1.0)] * sp.n + [(z0[-1] - 2.0, z0[-1] + 10.0)]
@@ -101,11 +120,11 @@ def _slsqp(sp: _Subproblem, z0: np.ndarray, s: SubproblemSettings, deadline: Dea
         success, message = bool(res.success), str(res.message)
         if res.status != 9:  # 9: iteration limit, continue from there
             break
-    return z, success, f"SLSQP: {message}"
+    return z, success, f"SLSQP ({diff.method}): {message}"
 
 
 def _trust_constr(sp: _Subproblem, z0: np.ndarray, s: SubproblemSettings, deadline: Deadline):
-    diff = BatchedDifferences(sp.values)
+    diff = sp.derivatives()
     value, jac = deadline.wrap(diff.value), deadline.wrap(diff.jac)
     con = NonlinearConstraint(lambda z: value(z)[1:], 0.0, np.inf, jac=lambda z: jac(z)[1:])
     lo = np.append(np.zeros(sp.n), z0[-1] - 2.0)
@@ -114,7 +133,7 @@ def _trust_constr(sp: _Subproblem, z0: np.ndarray, s: SubproblemSettings, deadli
                    bounds=Bounds(lo, hi), constraints=[con],
                    options={"maxiter": s.trust_constr_iter, "gtol": 1e-8, "xtol": 1e-10})
     z = np.append(np.clip(res.x[: sp.n], 0.0, 1.0), res.x[sp.n])
-    return z, bool(res.success), f"trust-constr: {res.message}"
+    return z, bool(res.success), f"trust-constr ({diff.method}): {res.message}"
 
 
 def solve_subproblem(problem: Problem, target: np.ndarray, normal: np.ndarray, utopia: np.ndarray,

@@ -3,8 +3,12 @@
 NLPQL (Schittkowski, Ann. Oper. Res. 5, 1986) is an SQP method; scipy's SLSQP (Kraft, DFVLR-FB
 88-28, 1988) is the SQP method at hand. It runs in the unit cube of the bounds on the objective
 scaled by its magnitude at the start, so that ``tol`` (1e-4, the thesis' setting) is relative.
-Gradients are forward differences evaluated as one batch of ``n + 1`` designs (the surfaces are
-vectorised). Output constraints ``g(X) <= 0`` become SLSQP inequality constraints ``-g >= 0``.
+Gradients are the problem's analytic Jacobians where it has them (``Problem.gradients``: surfaces
+with an analytic gradient), else forward differences evaluated as one batch of ``n + 1`` designs
+(the surfaces are vectorised); ``SQPResult.gradients`` says which. Differences of step 1e-7
+magnify a prediction's round-off (1e-11 relative between two BLAS) about 1e7-fold, enough to move
+an optimum (docs/search.md, "Optima independent of the last bits").
+Output constraints ``g(X) <= 0`` become SLSQP inequality constraints ``-g >= 0``.
 """
 
 from __future__ import annotations
@@ -16,6 +20,8 @@ from scipy.optimize import minimize
 
 from workflows.search.deadline import Deadline, DeadlineExceeded
 from workflows.search.problem import Problem, violation
+
+FORWARD, ANALYTIC = "forward differences", "analytic"
 
 
 @dataclass(frozen=True)
@@ -36,10 +42,41 @@ class SQPResult:
     n_iterations: int
     n_evals: int
     history: list[SQPIteration] = field(default_factory=list)
+    gradients: str = FORWARD
+
+
+class AnalyticDerivatives:
+    """Values and analytic Jacobians ``jac_fun(u) -> (n_out, n)`` of a batch function, cached at the
+    last point (the interface of :class:`BatchedDifferences`)."""
+
+    method = ANALYTIC
+
+    def __init__(self, fun, jac_fun) -> None:
+        self.fun, self.jac_fun = fun, jac_fun
+        self._u = None
+        self.n_evals = 0
+
+    def _at(self, u: np.ndarray) -> None:
+        if self._u is not None and np.array_equal(u, self._u):
+            return
+        self._value = np.asarray(self.fun(u[None]), dtype=float).reshape(-1)
+        self._jac = np.asarray(self.jac_fun(u), dtype=float).reshape(self._value.size, u.size)
+        self.n_evals += 1
+        self._u = u.copy()
+
+    def value(self, u: np.ndarray) -> np.ndarray:
+        self._at(np.asarray(u, dtype=float))
+        return self._value.copy()
+
+    def jac(self, u: np.ndarray) -> np.ndarray:
+        self._at(np.asarray(u, dtype=float))
+        return self._jac.copy()
 
 
 class BatchedDifferences:
     """Values and forward-difference Jacobians of a batch function, cached at the last point."""
+
+    method = FORWARD
 
     def __init__(self, fun, eps: float = 1e-7) -> None:
         self.fun = fun
@@ -84,7 +121,13 @@ def slsqp(problem: Problem, x0: np.ndarray, *, tol: float = 1e-4, max_iter: int 
         f, g = problem.evaluate(problem.from_unit(U))
         return np.hstack([f[:, :1] / scale, -g])
 
-    diff = BatchedDifferences(both)
+    span = problem.upper - problem.lower
+
+    def both_jac(u: np.ndarray) -> np.ndarray:  # d/du = d/dx (upper - lower)
+        df, dg = problem.jacobians(problem.from_unit(u[None]))
+        return np.vstack([df[0, :1] / scale, -dg[0]]) * span
+
+    diff = BatchedDifferences(both) if problem.gradients is None else AnalyticDerivatives(both, both_jac)
     deadline = Deadline(time_limit_s)
     value, jac = deadline.wrap(diff.value), deadline.wrap(diff.jac)
     cons = []
@@ -125,5 +168,5 @@ def slsqp(problem: Problem, x0: np.ndarray, *, tol: float = 1e-4, max_iter: int 
     return SQPResult(
         x=problem.from_unit(u), f=float(f[0, 0]), g=g[0], feasible=cv <= feasibility_tol,
         success=success, message=message, n_iterations=nit,
-        n_evals=diff.n_evals, history=history,
+        n_evals=diff.n_evals, history=history, gradients=diff.method,
     )

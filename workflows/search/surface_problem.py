@@ -3,7 +3,9 @@ study, evaluated on a fitted :class:`surrogates.surface_set.SurfaceSet`.
 
 Constraints are written ``"epnl_db <= 70"`` or ``"fuel_kg >= 100"``; on the surfaces they become
 ``g = (prediction - limit) / scale <= 0`` (``scale``: ``|limit|``, or 1 when the limit is 0), so that
-SLSQP's feasibility tolerance is relative."""
+SLSQP's feasibility tolerance is relative. Where every surface has an analytic gradient the problem
+carries the Jacobians (``Problem.gradients``, the same sign and scaling applied), so that SLSQP does
+not difference predictions (a difference quotient of step 1e-7 magnifies round-off 1e7-fold)."""
 
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from workflows.search.prediction_noise import noise_level, perturbed
 from workflows.search.problem import Problem
 
 _CONSTRAINT = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_.\-]*)\s*(<=|>=)\s*([-+0-9.eE]+)\s*$")
@@ -69,8 +72,15 @@ def surface_problem(
     def g(X):
         return direction * (last.columns(X, cons_names) - limits) / scale
 
+    def gradients(X):
+        return (last.gradients(X, names) * sign[None, :, None],
+                last.gradients(X, cons_names) * (direction / scale)[None, :, None])
+
+    available = getattr(surfaces, "gradients_available", None)  # a stand-in set may have none
+    analytic = bool(available is not None and available(last.names))
     return Problem(np.asarray(lower, float), np.asarray(upper, float), f,
-                   g if constraints else None, len(constraints), tuple(names))
+                   g if constraints else None, len(constraints), tuple(names),
+                   gradients if analytic else None)
 
 
 class LastBatch:
@@ -83,6 +93,9 @@ class LastBatch:
         self.surfaces, self.names = surfaces, list(names)
         self._X: np.ndarray | None = None
         self._values: np.ndarray | None = None
+        self._gX: np.ndarray | None = None
+        self._gradients: np.ndarray | None = None
+        self.noise = noise_level()  # a diagnostic (workflows.search.prediction_noise), 0 normally
 
     def columns(self, X: np.ndarray, names: Sequence[str]) -> np.ndarray:
         """Predictions (n, len(names)) at ``X`` (n, d)."""
@@ -90,6 +103,18 @@ class LastBatch:
         if not names:
             return np.zeros((X.shape[0], 0))
         if self._X is None or self._X.shape != X.shape or not np.array_equal(self._X, X):
-            self._values = self.surfaces.predict_matrix(X, self.names)
+            values = self.surfaces.predict_matrix(X, self.names)
+            self._values = perturbed(values, X, self.noise)
             self._X = X.copy()
         return self._values[:, [self.names.index(n) for n in names]]
+
+    def gradients(self, X: np.ndarray, names: Sequence[str]) -> np.ndarray:
+        """Gradients (n, len(names), d) of the predictions at ``X`` (n, d), design units."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        if not names:
+            return np.zeros((X.shape[0], 0, X.shape[1]))
+        if self._gX is None or self._gX.shape != X.shape or not np.array_equal(self._gX, X):
+            values = self.surfaces.gradient_matrix(X, self.names)
+            self._gradients = perturbed(values, X, self.noise, salt=0.5)
+            self._gX = X.copy()
+        return self._gradients[:, [self.names.index(n) for n in names]]

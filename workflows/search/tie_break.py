@@ -108,9 +108,11 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
     problem = surface_problem(surfaces, lower, upper, names, [sense, *tie.senses], constraints)
     scale = np.array([training_range(surfaces, n) for n in names])
     x0 = np.asarray(x0, float)
-    # the limit less 1e-4 of the tolerance: SLSQP ends on the constraint to its own tolerance, and a
-    # design a hair above the limit would be refused in simulation
-    limit = float(problem.evaluate(x0[None])[0][0, 0]) + float(tol) * (1.0 - 1e-4)
+    # the limit less 1e-4 of the tolerance, for both polishes: SLSQP ends on the constraint to its
+    # own tolerance (with analytic gradients exactly on it), and a design a hair above the limit
+    # would be refused in simulation
+    inner = float(tol) * (1.0 - 1e-4)
+    limit = float(problem.evaluate(x0[None])[0][0, 0]) + inner
 
     def tie_sum(X):
         return (problem.evaluate(X)[0][:, 1:] / scale[1:]).sum(axis=1)
@@ -119,8 +121,14 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
         f, g = problem.evaluate(X)
         return np.column_stack([(f[:, 0] - limit) / scale[0], g])
 
-    lex = Problem(problem.lower, problem.upper, tie_sum, cons, 1 + problem.n_constr)
-    local = polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=tol)
+    def lex_gradients(X):  # the chain rule through tie_sum and cons
+        df, dg = problem.jacobians(X)
+        d_sum = (df[:, 1:] / scale[1:][None, :, None]).sum(axis=1, keepdims=True)
+        return d_sum, np.concatenate([df[:, :1] / scale[0], dg], axis=1)
+
+    lex = Problem(problem.lower, problem.upper, tie_sum, cons, 1 + problem.n_constr,
+                  gradients=lex_gradients if problem.gradients is not None else None)
+    local = polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner)
     found = hybrid_minimize(lex, sae=sae, x0=x0)
 
     def merit(x):   # the tie-break sum where within the limit (1e-6 of the range), else inf

@@ -72,7 +72,7 @@ class OptimiseStep(Step):
     lexicographic optimum (tie-break), verified too."""
 
     kind = "optimise"
-    version = "7"
+    version = "8"  # 8: SLSQP on the surfaces' analytic gradients
     upstream = ("search.surrogate",)
     artifact_shape = {"iterations": list, "search": dict, "history": dict}
     options_schema = OptimiseSchema

@@ -93,6 +93,7 @@ def search_summary(res, sense: str) -> dict[str, Any]:
         "sqp_iterations": res.sqp.n_iterations,
         "sqp_success": res.sqp.success,
         "sqp_message": res.sqp.message,
+        "sqp_gradients": res.sqp.gradients,
     }
 
 

@@ -83,7 +83,7 @@ class ParetoStep(Step):
     """NBI front on the surfaces; selected points simulated."""
 
     kind = "pareto"
-    version = "5"
+    version = "6"  # 6: NBI subproblems on the surfaces' analytic gradients
     upstream = ("search.surrogate",)
     artifact_shape = {"X": (list, np.ndarray), "F": (list, np.ndarray), "predicted": dict, "anchors": dict,
                       "utopia": list, "nadir": list, "infeasible": list}

@@ -14,7 +14,8 @@ from workflows.steps.results.codec import omitted_if_none
 class SearchSummary:
     """The hybrid search's last run: the predicted objective (in the study's sense), whether the
     optimum is feasible on the surfaces, the SAE generations / evaluations / convergence and the SQP
-    iterations / success / message."""
+    iterations / success / message and its gradients (``analytic``: the surfaces' own, else
+    ``forward differences``)."""
 
     predicted_objective: float
     feasible_on_surfaces: bool
@@ -24,6 +25,7 @@ class SearchSummary:
     sqp_iterations: int
     sqp_success: bool
     sqp_message: str
+    sqp_gradients: str = "forward differences"
 
 
 @dataclass(frozen=True)

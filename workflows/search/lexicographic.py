@@ -55,6 +55,42 @@ def deltas(tol: float, start: float = 1e-3, factor: float = 100.0) -> list[float
     return [*out, tol]
 
 
+def lexicographic_problem(problem: Problem, i: int, f0: np.ndarray, scale: np.ndarray,
+                          limit: float) -> Problem:
+    """``min 1 + sum_j (f_j - f0_j) / s_j (j != i)  s.t.  (f_i - limit) / s_i <= 0, g <= 0`` (1 at the
+    start, so that SLSQP's relative tolerance is one of the spread), with its Jacobians by the chain
+    rule where ``problem`` has them."""
+    others = [j for j in range(np.size(f0)) if j != i]
+
+    def obj(X):
+        f, _ = problem.evaluate(X)
+        return 1.0 + ((f[:, others] - f0[others]) / scale[others]).sum(axis=1)
+
+    def cons(X):
+        f, g = problem.evaluate(X)
+        return np.column_stack([(f[:, i] - limit) / scale[i], g])
+
+    def gradients(X):
+        df, dg = problem.jacobians(X)
+        d_obj = (df[:, others] / scale[others][None, :, None]).sum(axis=1, keepdims=True)
+        return d_obj, np.concatenate([df[:, i : i + 1] / scale[i], dg], axis=1)
+
+    return Problem(problem.lower, problem.upper, obj, cons, n_constr=1 + problem.n_constr,
+                   gradients=gradients if problem.gradients is not None else None)
+
+
+def return_problem(problem: Problem, i: int, fx: float, scale: np.ndarray) -> Problem:
+    """``min 1 + (f_i - fx) / s_i  s.t.  g <= 0``: the return onto the minimum set of ``f_i``."""
+    def gradients(X):
+        df, dg = problem.jacobians(X)
+        return df[:, i : i + 1] / scale[i], dg
+
+    return Problem(problem.lower, problem.upper,
+                   lambda X: 1.0 + (problem.evaluate(X)[0][:, i] - fx) / scale[i],
+                   problem.constraints, problem.n_constr,
+                   gradients=gradients if problem.gradients is not None else None)
+
+
 def lexicographic_polish(problem: Problem, i: int, x0: np.ndarray, *, tol: float = 1e-9,
                          tol_abs: float | None = None, scale: np.ndarray | None = None,
                          back: bool = True, time_limit_s: float | None = None) -> LexicographicResult:
@@ -69,29 +105,10 @@ def lexicographic_polish(problem: Problem, i: int, x0: np.ndarray, *, tol: float
     scale = np.where(spread > 0, spread, np.maximum(np.abs(f0), 1e-12))
     if tol_abs is not None:
         tol = float(tol_abs) / float(scale[i])
-    others = [j for j in range(f0.size) if j != i]
-
-    def obj(X):  # 1 at the start, so that SLSQP's relative tolerance is one of the spread
-        f, _ = problem.evaluate(X)
-        return 1.0 + ((f[:, others] - f0[others]) / scale[others]).sum(axis=1)
-
-    def lex_gradients(X):  # the chain rule through obj and cons (the limit is a constant)
-        df, dg = problem.jacobians(X)
-        d_obj = (df[:, others] / scale[others][None, :, None]).sum(axis=1, keepdims=True)
-        return d_obj, np.concatenate([df[:, i : i + 1] / scale[i], dg], axis=1)
-
-    grads = lex_gradients if problem.gradients is not None else None
     x, reached, stages = x0, None, []
-    start = float(obj(x0[None])[0])
+    start = float(lexicographic_problem(problem, i, f0, scale, f0[i]).objectives(x0[None])[0])
     for delta in deltas(tol):
-        limit = f0[i] + delta * scale[i]
-
-        def cons(X, limit=limit):
-            f, g = problem.evaluate(X)
-            return np.column_stack([(f[:, i] - limit) / scale[i], g])
-
-        lex = Problem(problem.lower, problem.upper, obj, cons, n_constr=1 + problem.n_constr,
-                      gradients=grads)
+        lex = lexicographic_problem(problem, i, f0, scale, f0[i] + delta * scale[i])
         res = slsqp(lex, x, tol=1e-10, max_restarts=1, feasibility_tol=0.1 * delta,
                     time_limit_s=time_limit_s)
         stages.append((delta, res.message))
@@ -100,17 +117,10 @@ def lexicographic_polish(problem: Problem, i: int, x0: np.ndarray, *, tol: float
         x, reached = res.x, delta
     if back and reached is not None:  # back onto the minimum set of f_i, from the polished design
         fx = problem.evaluate(x[None])[0][0, i]
-        def back_gradients(X):
-            df, dg = problem.jacobians(X)
-            return df[:, i : i + 1] / scale[i], dg
-
-        single = Problem(problem.lower, problem.upper,
-                         lambda X: 1.0 + (problem.evaluate(X)[0][:, i] - fx) / scale[i],
-                         problem.constraints, problem.n_constr,
-                         gradients=back_gradients if problem.gradients is not None else None)
-        back = slsqp(single, x, tol=1e-12, max_restarts=2, feasibility_tol=1e-9, time_limit_s=time_limit_s)
-        stages.append((0.0, back.message))
-        if back.feasible and back.f <= 1.0:
-            x = back.x
+        res = slsqp(return_problem(problem, i, fx, scale), x, tol=1e-12, max_restarts=2,
+                    feasibility_tol=1e-9, time_limit_s=time_limit_s)
+        stages.append((0.0, res.message))
+        if res.feasible and res.f <= 1.0:
+            x = res.x
     f1 = problem.evaluate(x[None])[0][0]
     return LexicographicResult(x, f0, f1, reached, scale, tuple(stages))

@@ -93,6 +93,25 @@ def polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: 
                         None if res.tolerance is None else float(res.tolerance * scale[0]), res.stages)
 
 
+def tie_problem(problem: Problem, scale: np.ndarray, limit: float) -> Problem:
+    """``min sum_j f_j / s_j (j >= 1)  s.t.  (f_0 - limit) / s_0 <= 0, g <= 0`` on the (objective,
+    tie-break) ``problem``, with its Jacobians by the chain rule where ``problem`` has them."""
+    def tie_sum(X):
+        return (problem.evaluate(X)[0][:, 1:] / scale[1:]).sum(axis=1)
+
+    def cons(X):
+        f, g = problem.evaluate(X)
+        return np.column_stack([(f[:, 0] - limit) / scale[0], g])
+
+    def gradients(X):
+        df, dg = problem.jacobians(X)
+        d_sum = (df[:, 1:] / scale[1:][None, :, None]).sum(axis=1, keepdims=True)
+        return d_sum, np.concatenate([df[:, :1] / scale[0], dg], axis=1)
+
+    return Problem(problem.lower, problem.upper, tie_sum, cons, 1 + problem.n_constr,
+                   gradients=gradients if problem.gradients is not None else None)
+
+
 def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
                               constraints: Sequence[OutputConstraint], x0: np.ndarray, tol: float,
                               sae: SAE) -> PolishResult:
@@ -114,20 +133,8 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
     inner = float(tol) * (1.0 - 1e-4)
     limit = float(problem.evaluate(x0[None])[0][0, 0]) + inner
 
-    def tie_sum(X):
-        return (problem.evaluate(X)[0][:, 1:] / scale[1:]).sum(axis=1)
-
-    def cons(X):
-        f, g = problem.evaluate(X)
-        return np.column_stack([(f[:, 0] - limit) / scale[0], g])
-
-    def lex_gradients(X):  # the chain rule through tie_sum and cons
-        df, dg = problem.jacobians(X)
-        d_sum = (df[:, 1:] / scale[1:][None, :, None]).sum(axis=1, keepdims=True)
-        return d_sum, np.concatenate([df[:, :1] / scale[0], dg], axis=1)
-
-    lex = Problem(problem.lower, problem.upper, tie_sum, cons, 1 + problem.n_constr,
-                  gradients=lex_gradients if problem.gradients is not None else None)
+    lex = tie_problem(problem, scale, limit)
+    tie_sum, cons = lex.objectives, lex.constraints
     local = polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner)
     found = hybrid_minimize(lex, sae=sae, x0=x0)
 

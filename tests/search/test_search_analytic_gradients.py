@@ -186,3 +186,13 @@ def test_rbf_gradient_is_the_derivative_of_the_prediction(kernel, epsilon, degre
     x, h = LOWER + rng.random((6, 3)) * (UPPER - LOWER), 1e-6 * (UPPER - LOWER)
     fd = _central(lambda Y: s.predict(Y)[:, None], x, h)[:, 0]
     np.testing.assert_allclose(s.predict_gradient(x), fd, rtol=0, atol=1e-6 * np.abs(fd).max())
+
+
+def test_refits_take_one_of_designs_a_few_ulps_apart():
+    """A search's optimum on a bound and the same corner simulated again differ by ulps (different
+    campaign keys): the refit keeps one of them (an interpolant through both is singular)."""
+    from workflows.steps.refit import distinct_designs
+
+    X = np.array([[10.0, 0.0], [0.0, 5.0], [9.999999999999982, 6.7e-15], [10.0, 1e-3]])
+    keep = distinct_designs(X, np.array([-5.0, 0.0]), np.array([10.0, 15.0]))
+    assert keep.tolist() == [0, 1, 3]

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import numpy as np
+
 from surrogates.surface_set import SurfaceSet
 from workflows.steps.base import StepContext
 from workflows.steps.surrogate import add_feasibility, feasibility_data, training_data
@@ -22,14 +24,31 @@ def refit_with_step(
 ) -> SurfaceSet:
     """``surfaces`` (of the study's step ``surrogate_step``) refitted on that step's training data plus
     the ``ok`` evaluations requested by the steps ``also`` and (``own``) ``step_name``, each design
-    once. Kriging surfaces keep their trained hyper-parameters (:meth:`SurfaceSet.refit`, which also
-    takes ``min_nugget``); a ``feasible`` surface is rebuilt from the same steps' ok / infeasible flags."""
+    once (and one of designs within 1e-9 of each other, :func:`distinct_designs`). Kriging surfaces
+    keep their trained hyper-parameters (:meth:`SurfaceSet.refit`, which also takes
+    ``min_nugget``); a ``feasible`` surface is rebuilt from the same steps' ok / infeasible flags."""
     data = (*ctx.study.step(surrogate_step).options.data, *also, *((step_name,) if own else ()))
     X, Y, _ = training_data(ctx, data, tuple(surfaces.methods))
+    keep = distinct_designs(X, ctx.space.lower, ctx.space.upper)
+    X, Y = X[keep], {name: y[keep] for name, y in Y.items()}
     refitted = surfaces.refit(X, Y, min_nugget=min_nugget)
     if "feasible" in surfaces.surfaces_:
         add_feasibility(refitted, *feasibility_data(ctx, data))
     return refitted
+
+
+def distinct_designs(X: np.ndarray, lower: np.ndarray, upper: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+    """Indices of the designs of ``X`` (n, d) not within ``tol`` (unit cube, largest coordinate) of an
+    earlier one. Designs a few ulps apart (a search's optimum on a bound and the same corner simulated
+    again) have different campaign keys; both in an interpolant make its system numerically singular
+    (measured: an RBF on 16 Branin designs, two 1e-15 apart, coefficients 2e16, predictions that
+    change by 30 within 1e-3 of the pair)."""
+    U = (np.asarray(X, dtype=float) - lower) / (upper - lower)
+    keep: list[int] = []
+    for i, u in enumerate(U):
+        if not keep or np.min(np.max(np.abs(U[keep] - u), axis=1)) > tol:
+            keep.append(i)
+    return np.array(keep, dtype=int)
 
 
 def krg_nuggets(surfaces: SurfaceSet, nugget: float) -> dict[str, float]:

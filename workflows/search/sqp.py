@@ -45,7 +45,21 @@ class SQPResult:
     gradients: str = FORWARD
 
 
-class AnalyticDerivatives:
+class _CachedAtPoint:
+    """Values and Jacobians of a batch function at the last point asked for (SLSQP asks for the
+    value and the Jacobian separately at the same point): subclasses fill ``_value`` and ``_jac`` in
+    ``_at``."""
+
+    def value(self, u: np.ndarray) -> np.ndarray:
+        self._at(np.asarray(u, dtype=float))
+        return self._value.copy()
+
+    def jac(self, u: np.ndarray) -> np.ndarray:
+        self._at(np.asarray(u, dtype=float))
+        return self._jac.copy()
+
+
+class AnalyticDerivatives(_CachedAtPoint):
     """Values and analytic Jacobians ``jac_fun(u) -> (n_out, n)`` of a batch function, cached at the
     last point (the interface of :class:`BatchedDifferences`)."""
 
@@ -64,16 +78,8 @@ class AnalyticDerivatives:
         self.n_evals += 1
         self._u = u.copy()
 
-    def value(self, u: np.ndarray) -> np.ndarray:
-        self._at(np.asarray(u, dtype=float))
-        return self._value.copy()
 
-    def jac(self, u: np.ndarray) -> np.ndarray:
-        self._at(np.asarray(u, dtype=float))
-        return self._jac.copy()
-
-
-class BatchedDifferences:
+class BatchedDifferences(_CachedAtPoint):
     """Values and forward-difference Jacobians of a batch function, cached at the last point."""
 
     method = FORWARD
@@ -94,14 +100,6 @@ class BatchedDifferences:
         self._u = u.copy()
         self._value = values[0]
         self._jac = (values[1:] - values[0]).T / self.eps
-
-    def value(self, u: np.ndarray) -> np.ndarray:
-        self._at(np.asarray(u, dtype=float))
-        return self._value.copy()
-
-    def jac(self, u: np.ndarray) -> np.ndarray:
-        self._at(np.asarray(u, dtype=float))
-        return self._jac.copy()
 
 
 def slsqp(problem: Problem, x0: np.ndarray, *, tol: float = 1e-4, max_iter: int = 200,

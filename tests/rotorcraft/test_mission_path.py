@@ -226,3 +226,40 @@ def test_every_design_of_the_study_space_can_be_laid_out(name):
         design = dict(zip(space.names, map(float, x), strict=True))
         fp = _path(load_mission(mission_file, space.inputs(design)))
         assert fp.n_steps > 0 and np.all(fp.dt_s > 0)
+
+
+@pytest.mark.parametrize("radial_offset_m", [-1e-9, 0.0, 1e-9, 1e-6])
+def test_a_point_on_the_orbit_joins_where_it_is(radial_offset_m):
+    """A transit that ends on the orbit lands within rounding of the circle, on either side of it: the
+    join must be the point itself, not the tangent point of arccos(r / d), whose infinite slope at d = r
+    turns a 1e-9 m rounding into a 1e-4 deg start bearing (and later legs that move with it)."""
+    from simulators.rotorcraft.mission.route import Point, orbit_join
+
+    geo = make_geodesy("wgs84")
+    centre, radius, bearing = Point(59.33, 18.20), 800.0, 37.0
+    r = radius + radial_offset_m
+    lat, lon = geo.offset(centre.lat_deg, centre.lon_deg, r * np.sin(np.radians(bearing)),
+                          r * np.cos(np.radians(bearing)))
+    for clockwise in (True, False):
+        _, theta = orbit_join(geo, Point(float(lat), float(lon)), centre, radius, clockwise)
+        assert theta == pytest.approx(bearing, abs=1e-8)
+
+
+def test_orbit_start_does_not_amplify_a_tiny_change_of_the_cruise_speed():
+    """The loiter joins at the tangent point of the inbound leg, which does not depend on the cruise speed:
+    a 1e-11 relative change of that speed changes the orbit's track by rounding only (< 1e-11 rad), and the
+    mission time by the cruise leg's own share, -T_cruise * 1e-11 (to rounding)."""
+    centre = {"lat_deg": 59.33, "lon_deg": 18.20}
+
+    def path(speed_kt):
+        return _path(_mission([TAKEOFF, {"id": "c", "mte": "cruise", "airspeed_kt": speed_kt},
+                               {"id": "orbit", "mte": "loiter", "airspeed_kt": 60, "centre": centre,
+                                "radius_m": 800.0, "duration_min": 10},
+                               {"id": "back", "mte": "cruise", "airspeed_kt": 100}, LANDING]))
+
+    for speed in (97.0, 100.0, 103.0, 118.0):
+        a, b = path(speed), path(speed * (1 + 1e-11))
+        orbit = a.element_index == _element(a, "orbit")
+        assert np.max(np.abs(b.track_rad[orbit] - a.track_rad[orbit])) < 1e-11
+        t_cruise = a.dt_s[a.element_index == _element(a, "c")].sum()
+        assert b.mission_time_s - a.mission_time_s == pytest.approx(-t_cruise * 1e-11, abs=1e-11)

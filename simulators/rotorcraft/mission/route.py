@@ -143,12 +143,21 @@ def flyover_turn(geo: Geodesy, at: Point, heading_deg: float, target: Point, air
     return arc
 
 
+# 1 mm: far above the geodesy's rounding (~1e-9 m), far below any position that matters in a mission
+ON_ORBIT_TOLERANCE_M = 1e-3
+
+
 def orbit_join(geo: Geodesy, frm: Point, centre: Point, radius_m: float,
                clockwise: bool) -> tuple[Point, float]:
-    """Point where the tangent from ``frm`` joins the orbit (and its bearing from the centre, deg)."""
+    """Point where the tangent from ``frm`` joins the orbit (and its bearing from the centre, deg).
+
+    From outside, the tangent point is at bearing b +- arccos(r / d) from the centre. A point on the
+    circle (within ``ON_ORBIT_TOLERANCE_M``) joins where it is: arccos(r / d) has an infinite slope at
+    d = r, so the rounding of a transit that ends on the orbit (|d - r| ~ 1e-9 m) would otherwise turn
+    the orbit's start by ~1e-6 rad and move the mission's later legs by ~1e-4 m."""
     ex, ey = geo.local_xy(centre.lat_deg, centre.lon_deg, frm.lat_deg, frm.lon_deg)
     d = float(np.hypot(ex, ey))
-    if d <= radius_m:   # starting inside the orbit: join at the nearest point on the circle
+    if d <= radius_m + ON_ORBIT_TOLERANCE_M:   # inside or on the orbit: join at the nearest point
         theta = float(np.degrees(np.arctan2(ex, ey))) if d > 0 else 0.0
     else:
         b = float(np.degrees(np.arctan2(ex, ey)))

@@ -18,7 +18,10 @@ MAX_LEVEL3_POINTS = 40
 
 FLAP_FIELDS = tuple((f"flap_{k}_rad", f"flap_{k}_deg", 1 / DEG_TO_RAD, "{:.3f}")
                     for k in ("2c", "2s", "3c", "3s")) + (
-    ("periodicity", "periodicity", 1.0, "{:.1e}"), ("marches", "marches", 1.0, "{:.0f}"))
+    ("periodicity", "periodicity", 1.0, "{:.1e}"), ("marches", "marches", 1.0, "{:.0f}")) + tuple(
+    (k, k, 1.0, "{:.1f}") for k in ("hub_h_force_N", "hub_y_force_N", "hub_force_x_N", "hub_force_y_N",
+                                    "hub_vibratory_x_N", "hub_vibratory_y_N", "hub_vibratory_z_N"))
+
 
 
 def parse_stations(text: str | None) -> np.ndarray | None:
@@ -40,6 +43,7 @@ def power_required(aircraft, args, speeds_m_s, loads_stations):
     with ``loads_stations``, the flap moments of the last airspeed."""
     from simulators.rotorcraft.rotor.level1.trim import FlightCondition
     from simulators.rotorcraft.rotor.level3.aircraft_rotor import aircraft_rotor
+    from simulators.rotorcraft.rotor.level3.trim_hub_forces import hub_force_outputs
     from simulators.rotorcraft.rotor.level3.trim_outputs import trim_level3
     from simulators.rotorcraft.units import FPM_TO_M_S, FT_TO_M
 
@@ -56,7 +60,8 @@ def power_required(aircraft, args, speeds_m_s, loads_stations):
                                climb_rate_m_s=args.climb_fpm * FPM_TO_M_S,
                                altitude_m=args.altitude_ft * FT_TO_M, bank_rad=args.bank_deg * DEG_TO_RAD,
                                isa_dev_K=args.isa_dev_K, height_agl_m=args.height_agl_ft * FT_TO_M)
-        rows.append(trim_level3(aircraft, rotor, cond))
+        out_k, sol = trim_level3(aircraft, rotor, cond)
+        rows.append(({**out_k, **hub_force_outputs(aircraft, rotor, sol, cond)}, sol))
     out = {k: np.array([r[0][k] for r in rows]) for k in rows[0][0]}
     loads = None if loads_stations is None else bending_moments(rotor, rows[-1][1], loads_stations, aircraft)
     return out, loads

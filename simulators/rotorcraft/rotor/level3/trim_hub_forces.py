@@ -1,0 +1,42 @@
+"""The hub-force outputs of a level-3 free-flight trim (``study trim --rotor level3``): the force
+summation of the blade loads of :mod:`.hub_forces` (Goulos 2012 Eqs. 4.24a-4.26, 4.30a) on the trimmed
+march: mean H and Y forces in hub-wind axes, mean in-plane forces in shaft axes (x forward, y
+starboard) and the ``N_b``/rev vibratory amplitudes, all in N. The d'Alembert loads are those of the
+elastic flap (and lag) modes, or of the rigid flap mode's uniform blade (then without lag inertia).
+Kept apart from :mod:`.trim_outputs` so that the performance decks' source fingerprint (which lists that
+module) does not change with a report-only output."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from simulators.rotorcraft.aircraft import Aircraft
+from simulators.rotorcraft.rotor.level1 import trim as level1
+
+from .aircraft_rotor import AircraftRotor
+from .free_flight_balance import body_flow
+from .free_flight_trim import FreeFlightSolution
+from .hub_forces import elastic_blade_inertia, hub_forces, rigid_blade_inertia
+
+KEYS = ("hub_h_force_N", "hub_y_force_N", "hub_force_x_N", "hub_force_y_N", "hub_vibratory_x_N",
+        "hub_vibratory_y_N", "hub_vibratory_z_N")
+
+
+def hub_force_outputs(aircraft: Aircraft, rotor: AircraftRotor, sol: FreeFlightSolution,
+                      condition: level1.FlightCondition) -> dict[str, float]:
+    """The :data:`KEYS` of the trim ``sol`` at ``condition`` (one point)."""
+    arrays = [np.atleast_1d(np.asarray(getattr(condition, k), dtype=float)) for k in (
+        "mass_kg", "airspeed_m_s", "climb_rate_m_s", "altitude_m", "bank_rad", "isa_dev_K", "height_agl_m")]
+    c, _ = level1.physical_condition(aircraft, *arrays)
+    x = sol.x
+    flow = body_flow(aircraft, float(c.airspeed[0]), float(c.climb[0]), float(x[4]), float(x[5]))
+    model = rotor.model
+    if rotor.blade is not None:
+        n_lag = 0 if model.lag_modes is None else model.lag_modes.n_modes
+        inertia = elastic_blade_inertia(rotor.blade, rotor.modal_solution, model.n_flap, rotor.lag_solution,
+                                        n_lag)
+    else:
+        inertia = rigid_blade_inertia(aircraft.main_rotor)
+    hub = hub_forces(model, sol.evaluation.result, flow.mu_x, flow.mu_y, inertia)
+    values = (hub.h_force_N, hub.y_force_N, *hub.mean_N[:2], *hub.vibratory_N)
+    return dict(zip(KEYS, (float(v) for v in values), strict=True))

@@ -39,9 +39,9 @@ class ForceSummationHub:
     n_blades: int
     omega_rad_s: float
 
-    def __call__(self, result) -> tuple[float, float]:
+    def __call__(self, result, hub_rates=(0.0, 0.0)) -> tuple[float, float]:
         roll, pitch, _ = march_hub_moments(self.blade, self.solution, self.n_modes, result, self.r,
-                                           self.root_cutout, self.n_blades, self.omega_rad_s)
+                                           self.root_cutout, self.n_blades, self.omega_rad_s, hub_rates)
         return roll, pitch
 
 

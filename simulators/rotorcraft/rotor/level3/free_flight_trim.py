@@ -11,6 +11,14 @@ aircraft and condition (:func:`simulators.rotorcraft.rotor.level1.trim.solve`), 
 the level-1 Jacobian reduced to the six trim unknowns (Schur complement over level 1's flapping and inflow
 unknowns, which level 3 replaces by the march); it is then updated by Broyden's rank-one formula
 (Dennis & Schnabel 1996, ch. 8), with a fresh level-3 forward-difference Jacobian if a step fails.
+
+In a steady coordinated turn (:func:`free_flight_trim` at a bank angle) the body's angular rates of the
+turn (:mod:`.body_rates`, thesis Eq. 4.3) enter the march as steady hub roll and pitch rates (their
+element velocities and gyroscopic flap loads, :mod:`.rotor_march`; the force-summation hub moments with
+the same gyroscopic loads). Not modelled: the yaw rate about the shaft (``r / Omega`` < 1 % of the
+rotor speed), the hub's velocity from the rates about the centre of gravity, the rates' aerodynamic
+damping of the tail surfaces and tail rotor, and the fuselage's own gyroscopic moments. The
+performance-deck nodes are level (no rates: decks hold the apparent-weight turn of level 1).
 """
 
 from __future__ import annotations
@@ -23,6 +31,7 @@ from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.rotor.level1 import trim as level1
 from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid
 
+from .body_rates import shaft_rates, turn_rate_rad_s
 from .free_flight_balance import RotorHubLoads, balance, body_flow
 from .free_flight_inflow import FreeFlightInflow
 from .free_flight_peters_he import FreeFlightPetersHe, seed_states
@@ -68,8 +77,9 @@ class _Problem:
     """The residual of the six trim equations at one flight condition."""
 
     def __init__(self, aircraft: Aircraft, model: RotorModel, c, steps_per_rev: int, periodicity: float,
-                 max_revs: int, fuselage=None):
+                 max_revs: int, fuselage=None, heading_rate_rad_s: float = 0.0, bank_rad: float = 0.0):
         self.aircraft, self.model, self.c = aircraft, model, c
+        self.heading_rate, self.bank = heading_rate_rad_s, bank_rad
         self.steps, self.periodicity, self.max_revs = steps_per_rev, periodicity, max_revs
         self.fuselage = fuselage  # the grid's Level1Interference (its stations are the model's) or None
         self.marches = 0
@@ -101,8 +111,9 @@ class _Problem:
         ac, c = self.aircraft, self.c
         flow = body_flow(ac, float(c.airspeed[0]), float(c.climb[0]), float(x[4]), float(x[5]))
         inflow = self.inflow_model(x, flow, seed)
+        rates = shaft_rates(ac, self.heading_rate, float(x[4]), self.bank + float(x[5]))
         wt = WindTunnelCondition(flow.mu_x, flow.mu_y, flow.mu_z, inflow.main_mean(seed), float(c.density[0]),
-                                 float(c.sound[0]))
+                                 float(c.sound[0]), rates.roll_rad_s, rates.pitch_rad_s)
         res = _periodic(self.model, Controls(*map(float, x[:3])), wt, state, self.steps, self.periodicity,
                         self.max_revs, inflow)
         self.marches += 1
@@ -110,7 +121,7 @@ class _Problem:
             raise TrimError("the flap modes carry no root moment: hub moments unknown")
         roll, pitch = res.hub_roll_N_m, res.hub_pitch_N_m
         if self.model.hub_moments is not None:  # force summation, Eqs. 4.27-4.29
-            roll, pitch = self.model.hub_moments(res)
+            roll, pitch = self.model.hub_moments(res, (rates.roll_rad_s, rates.pitch_rad_s))
         hub = RotorHubLoads(res.thrust_N, res.force_x_N, res.force_y_N, res.torque_N_m, roll, pitch,
                             res.beta1c_rad, res.beta1s_rad)
         states = np.array(res.state.inflow, dtype=float)
@@ -137,30 +148,37 @@ def reduced_level1_jacobian(aircraft: Aircraft, grid: RotorGrid, x1: np.ndarray,
 def free_flight_trim(aircraft: Aircraft, model: RotorModel, condition: level1.FlightCondition,
                      grid: RotorGrid, *, steps_per_rev: int = 72, tolerance: float = 2e-6,
                      periodicity: float = 1e-6, max_iterations: int = 20, max_revs: int = 60,
-                     start: np.ndarray | None = None) -> FreeFlightSolution:
+                     start: np.ndarray | None = None, turn_rates: bool = True) -> FreeFlightSolution:
     """Trim at one flight condition (scalars); ``grid`` is the level-1 quadrature used for the starting
     point (its stations should be the model's); ``start`` (6 unknowns, optional) replaces the level-1
-    trim as the first iterate (the Jacobian is still level 1's). Raises :class:`TrimError` when the
-    residual (forces / weight, moments / (weight R)) does not fall below ``tolerance``."""
+    trim as the first iterate (the Jacobian is still level 1's); ``turn_rates``: a banked condition is
+    a steady turn with its body rates in the march (else level 1's apparent-weight turn only). Raises
+    :class:`TrimError` when the residual (forces / weight, moments / (weight R)) does not fall below
+    ``tolerance``."""
     arrays = [np.atleast_1d(np.asarray(getattr(condition, k), dtype=float)) for k in (
         "mass_kg", "airspeed_m_s", "climb_rate_m_s", "altitude_m", "bank_rad", "isa_dev_K", "height_agl_m")]
     c, _ = level1.physical_condition(aircraft, *arrays)
+    bank = float(arrays[4][0])
+    heading_rate = turn_rate_rad_s(float(c.airspeed[0]), bank) if turn_rates else 0.0
     return trim_physical(aircraft, model, c, grid, steps_per_rev=steps_per_rev, tolerance=tolerance,
                          periodicity=periodicity, max_iterations=max_iterations, max_revs=max_revs,
-                         start=start)
+                         start=start, heading_rate_rad_s=heading_rate, bank_rad=bank)
 
 
 def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, steps_per_rev: int = 72,
                   tolerance: float = 2e-6, periodicity: float = 1e-6, max_iterations: int = 20,
-                  max_revs: int = 60, start: np.ndarray | None = None) -> FreeFlightSolution:
+                  max_revs: int = 60, start: np.ndarray | None = None, heading_rate_rad_s: float = 0.0,
+                  bank_rad: float = 0.0) -> FreeFlightSolution:
     """:func:`free_flight_trim` at a physical condition ``c`` of one point (level 1's ``_Condition``:
-    density, speed of sound, speeds, apparent weight, ground-effect factor), e.g. a deck node."""
+    density, speed of sound, speeds, apparent weight, ground-effect factor), e.g. a deck node; a
+    steady turn's heading rate and bank (:mod:`.body_rates`) put its body rates into the march."""
     x1_all, converged, _ = level1.solve(aircraft, c, grid=grid)
     if not converged[0]:
         raise TrimError("the level-1 trim used as the starting point did not converge")
     x1 = x1_all[0]
     jac = reduced_level1_jacobian(aircraft, grid, x1, c)
-    problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage)
+    problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage,
+                       heading_rate_rad_s, bank_rad)
     x_start = x1[:N_TRIM].copy() if start is None else np.asarray(start, dtype=float).copy()
     ev = problem.evaluate(x_start, initial_state(model), problem.start_states(x1[9], x1[10]))
     for it in range(1, max_iterations + 1):

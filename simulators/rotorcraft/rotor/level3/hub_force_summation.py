@@ -17,6 +17,8 @@ Rotor hub moments (shaft axes, as :func:`.rotor_march._hub_loads`): ``M_x = -sum
 ``2 pi b / N_b``, so the revolution means are ``-N_b mean(M_0 sin psi)`` and ``-N_b mean(M_0 cos psi)``
 over blade 0's last revolution. The applied load between the aerodynamic stations is interpolated
 linearly, held constant to the root cut-out and zero inboard of it (as ``march_force_summation``).
+Steady hub roll and pitch rates ``(p, q)`` add the gyroscopic flap load per span
+``2 m Omega r (p cos psi - q sin psi)`` of the march (:func:`.rotor_march.hub_rate_forces`).
 """
 
 from __future__ import annotations
@@ -73,10 +75,11 @@ def gauss_points(blade, n_points: int = 64) -> tuple[np.ndarray, np.ndarray]:
 
 
 def march_hub_moments(blade, solution, n_modes: int, result, r_stations, root_cutout: float,
-                      n_blades: int, rotor_speed_rad_s: float) -> tuple[float, float, RootLoads]:
+                      n_blades: int, rotor_speed_rad_s: float,
+                      hub_rates=(0.0, 0.0)) -> tuple[float, float, RootLoads]:
     """Revolution-mean hub roll and pitch moments (N m, shaft axes) by force summation from blade 0's
     last revolution of a :class:`~.rotor_march.MarchResult` (element normal forces at ``r_stations``,
-    r/R), and blade 0's root loads."""
+    r/R) with the march's steady hub rates ``(p, q)`` (rad/s), and blade 0's root loads."""
     q = result.q_blade0[:, :n_modes]
     qdd = periodic_acceleration(q, rotor_speed_rad_s)
     r, _ = gauss_points(blade)
@@ -88,6 +91,11 @@ def march_hub_moments(blade, solution, n_modes: int, result, r_stations, root_cu
         k = int(np.clip(np.searchsorted(xs, r[j]) - 1, 0, xs.size - 2))
         t = np.clip((r[j] - xs[k]) / (xs[k + 1] - xs[k]), 0.0, 1.0)
         applied[:, j] = (1 - t) * f_st[:, k] + t * f_st[:, k + 1]
+    p, q_rate = hub_rates
+    if p or q_rate:
+        psi0 = result.psi[:, None]
+        applied = applied + (2.0 * rotor_speed_rad_s * blade.mass_per_length_kg_m(r)[None, :] * r[None, :]
+                             * (p * np.cos(psi0) - q_rate * np.sin(psi0)))
     loads = root_loads(blade, solution, q, qdd, applied, rotor_speed_rad_s)
     psi = result.psi
     m_b = loads.hub_moment_N_m

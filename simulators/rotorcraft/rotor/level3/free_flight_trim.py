@@ -11,6 +11,11 @@ aircraft and condition (:func:`simulators.rotorcraft.rotor.level1.trim.solve`), 
 the level-1 Jacobian reduced to the six trim unknowns (Schur complement over level 1's flapping and inflow
 unknowns, which level 3 replaces by the march); it is then updated by Broyden's rank-one formula
 (Dennis & Schnabel 1996, ch. 8), with a fresh level-3 forward-difference Jacobian if a step fails.
+The periodicity a march must reach follows the residual (an inexact Newton method, Dembo, Eisenstat &
+Steihaug 1982): ``min(LOOSE_PERIODICITY, max(periodicity, PERIODICITY_FORCING |residual|))``, so
+that the first, far-from-trim evaluations stop after fewer revolutions; a trim is accepted only from an
+evaluation marched to the full ``periodicity`` (the last one is continued at the same controls when
+it was looser).
 
 In a steady coordinated turn (:func:`free_flight_trim` at a bank angle) the body's angular rates of the
 turn (:mod:`.body_rates`, thesis Eq. 4.3) enter the march as steady hub roll and pitch rates (their
@@ -42,6 +47,8 @@ N_TRIM = 6
 _MAX_STEP = np.array([0.05, 0.05, 0.05, 0.1, 0.05, 0.05])
 #: most periodic marches of one trim (a converging trim needs 5-10; each Jacobian refresh costs 6)
 MAX_MARCHES = 40
+#: the loosest periodicity of an evaluation, and the factor on the residual's largest component
+LOOSE_PERIODICITY, PERIODICITY_FORCING = 1e-3, 0.1
 
 
 @dataclass(frozen=True)
@@ -59,6 +66,7 @@ class Evaluation:
     tail_power_W: float
     fuselage_download_N: float
     inflow_states: np.ndarray | None = None  # the inflow model's state vector at the end
+    periodicity_target: float = 0.0  # the periodicity the march was asked to reach
 
 
 @dataclass(frozen=True)
@@ -107,14 +115,18 @@ class _Problem:
             return uniform
         return FreeFlightPetersHe(uniform, self.model.wake, np.asarray(seed, dtype=float))
 
-    def evaluate(self, x: np.ndarray, state: MarchState, seed) -> Evaluation:
+    def evaluate(self, x: np.ndarray, state: MarchState, seed,
+                 periodicity: float | None = None) -> Evaluation:
+        """The residual at ``x`` from ``state`` and inflow ``seed``, marched to ``periodicity`` (default:
+        the trim's)."""
         ac, c = self.aircraft, self.c
+        periodicity = self.periodicity if periodicity is None else periodicity
         flow = body_flow(ac, float(c.airspeed[0]), float(c.climb[0]), float(x[4]), float(x[5]))
         inflow = self.inflow_model(x, flow, seed)
         rates = shaft_rates(ac, self.heading_rate, float(x[4]), self.bank + float(x[5]))
         wt = WindTunnelCondition(flow.mu_x, flow.mu_y, flow.mu_z, inflow.main_mean(seed), float(c.density[0]),
                                  float(c.sound[0]), rates.roll_rad_s, rates.pitch_rad_s)
-        res = _periodic(self.model, Controls(*map(float, x[:3])), wt, state, self.steps, self.periodicity,
+        res = _periodic(self.model, Controls(*map(float, x[:3])), wt, state, self.steps, periodicity,
                         self.max_revs, inflow)
         self.marches += 1
         if not (np.isfinite(res.hub_roll_N_m) and np.isfinite(res.hub_pitch_N_m)):
@@ -130,7 +142,12 @@ class _Problem:
         r, download = balance(ac, float(c.density[0]), float(c.weight[0]), float(x[4]), float(x[5]), flow,
                               hub, float(lam[0]), float(tail.side_force_N))
         return Evaluation(x.copy(), r, res, lam, hub, float(tail.thrust_N), float(tail.power_W), download,
-                          states)
+                          states, periodicity)
+
+    def loose(self, residual: np.ndarray) -> float:
+        """The periodicity for the next evaluation from the current residual (module docstring)."""
+        scaled = PERIODICITY_FORCING * float(np.max(np.abs(residual)))
+        return min(LOOSE_PERIODICITY, max(self.periodicity, scaled))
 
 
 def reduced_level1_jacobian(aircraft: Aircraft, grid: RotorGrid, x1: np.ndarray, c, step: float = 1e-6):
@@ -180,21 +197,25 @@ def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, 
     problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage,
                        heading_rate_rad_s, bank_rad)
     x_start = x1[:N_TRIM].copy() if start is None else np.asarray(start, dtype=float).copy()
-    ev = problem.evaluate(x_start, initial_state(model), problem.start_states(x1[9], x1[10]))
+    ev = problem.evaluate(x_start, initial_state(model), problem.start_states(x1[9], x1[10]),
+                          LOOSE_PERIODICITY)
     for it in range(1, max_iterations + 1):
         if np.max(np.abs(ev.residual)) < tolerance:
-            return FreeFlightSolution(ev.x, ev, x1, it - 1, problem.marches)
+            if ev.periodicity_target <= periodicity:
+                return FreeFlightSolution(ev.x, ev, x1, it - 1, problem.marches)
+            ev = problem.evaluate(ev.x, ev.result.state, ev.inflow_states)  # finish the march, same x
+            continue
         if problem.marches + N_TRIM + 1 > MAX_MARCHES:  # a deep-stall case: stop, never hang
             break
         step = -np.linalg.solve(jac, ev.residual)
         step *= min(1.0, float(np.min(_MAX_STEP / (np.abs(step) + 1e-30))))
-        new = problem.evaluate(ev.x + step, ev.result.state, ev.inflow_states)
+        new = problem.evaluate(ev.x + step, ev.result.state, ev.inflow_states, problem.loose(ev.residual))
         if np.linalg.norm(new.residual) >= np.linalg.norm(ev.residual):
             jac = _level3_jacobian(problem, ev)
             continue
         jac += np.outer(new.residual - ev.residual - jac @ step, step) / (step @ step)
         ev = new
-    if np.max(np.abs(ev.residual)) < tolerance:
+    if np.max(np.abs(ev.residual)) < tolerance and ev.periodicity_target <= periodicity:
         return FreeFlightSolution(ev.x, ev, x1, it, problem.marches)
     raise TrimError(f"free-flight trim did not converge in {it} iterations / {problem.marches} marches "
                     f"(max residual {np.max(np.abs(ev.residual)):.2e} at {float(c.airspeed[0]):.1f} m/s, "

@@ -134,18 +134,20 @@ class PetersHeInflow:
         marches with steps too long for :meth:`step` (the high radial states are stiff)."""
         flow = flow_state(self.mean_inflow(states), advance_ratio, free_stream_inflow)
         lc, ls = self.basis.l_matrices(flow.skew_rad)
-        nc = self.n_cosine
-        vdiag = np.full(nc, flow.v)
-        vdiag[0] = flow.vt
-        out = []
-        for l_mat, v, mass, s, t in ((lc, vdiag, self.basis.mass_c, states[:nc], tau[:nc]),
-                                     (ls, flow.v, self.basis.mass_s, states[nc:], tau[nc:])):
-            # A = -D L^-1 with D = diag(v / K): A s_0 = -D (L^-1 s_0), and with s_1 = L z the implicit
-            # side (I - h A / 2) s_1 = (L + h D / 2) z: two solves, no inverse
-            d = np.broadcast_to(v, mass.shape) / mass
-            rhs = s - 0.5 * dpsi * d * np.linalg.solve(l_mat, s) + dpsi * 0.5 * t / mass
-            out.append(l_mat @ np.linalg.solve(l_mat + np.diag(0.5 * dpsi * d), rhs))
-        return np.concatenate(out)
+        nc, n = self.n_cosine, self.n_states
+        # both blocks in one block-diagonal system (half the solver calls). A = -D L^-1 with
+        # D = diag(v / K): A s_0 = -D (L^-1 s_0), and with s_1 = L z the implicit side
+        # (I - h A / 2) s_1 = (L + h D / 2) z: two solves, no inverse
+        l_mat = np.zeros((n, n))
+        l_mat[:nc, :nc], l_mat[nc:, nc:] = lc, ls
+        v = np.full(n, flow.v)
+        v[0] = flow.vt
+        mass = np.concatenate([self.basis.mass_c, self.basis.mass_s])
+        d = v / mass
+        rhs = states - 0.5 * dpsi * d * np.linalg.solve(l_mat, states) + dpsi * 0.5 * tau / mass
+        implicit = l_mat.copy()
+        implicit[np.diag_indices(n)] += 0.5 * dpsi * d
+        return l_mat @ np.linalg.solve(implicit, rhs)
 
     def steady_states(self, tau, advance_ratio: float, free_stream_inflow: float) -> np.ndarray:
         """Steady solution ``alpha = L V^-1 tau / 2`` with the mass flow consistent with its own mean

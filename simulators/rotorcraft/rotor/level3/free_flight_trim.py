@@ -11,6 +11,19 @@ aircraft and condition (:func:`simulators.rotorcraft.rotor.level1.trim.solve`), 
 the level-1 Jacobian reduced to the six trim unknowns (Schur complement over level 1's flapping and inflow
 unknowns, which level 3 replaces by the march); it is then updated by Broyden's rank-one formula
 (Dennis & Schnabel 1996, ch. 8), with a fresh level-3 forward-difference Jacobian if a step fails.
+The periodicity a march must reach follows the residual (an inexact Newton method, Dembo, Eisenstat &
+Steihaug 1982): ``min(LOOSE_PERIODICITY, max(periodicity, PERIODICITY_FORCING |residual|))``, so
+that the first, far-from-trim evaluations stop after fewer revolutions; a trim is accepted only from an
+evaluation marched to the full ``periodicity`` (the last one is continued at the same controls when
+it was looser).
+
+In a steady coordinated turn (:func:`free_flight_trim` at a bank angle) the body's angular rates of the
+turn (:mod:`.body_rates`, thesis Eq. 4.3) enter the march as steady hub roll and pitch rates (their
+element velocities and gyroscopic flap loads, :mod:`.rotor_march`; the force-summation hub moments with
+the same gyroscopic loads). Not modelled: the yaw rate about the shaft (``r / Omega`` < 1 % of the
+rotor speed), the hub's velocity from the rates about the centre of gravity, the rates' aerodynamic
+damping of the tail surfaces and tail rotor, and the fuselage's own gyroscopic moments. The
+performance-deck nodes are level (no rates: decks hold the apparent-weight turn of level 1).
 """
 
 from __future__ import annotations
@@ -23,6 +36,7 @@ from simulators.rotorcraft.aircraft import Aircraft
 from simulators.rotorcraft.rotor.level1 import trim as level1
 from simulators.rotorcraft.rotor.level1.blade_element import RotorGrid
 
+from .body_rates import shaft_rates, turn_rate_rad_s
 from .free_flight_balance import RotorHubLoads, balance, body_flow
 from .free_flight_inflow import FreeFlightInflow
 from .free_flight_peters_he import FreeFlightPetersHe, seed_states
@@ -33,6 +47,8 @@ N_TRIM = 6
 _MAX_STEP = np.array([0.05, 0.05, 0.05, 0.1, 0.05, 0.05])
 #: most periodic marches of one trim (a converging trim needs 5-10; each Jacobian refresh costs 6)
 MAX_MARCHES = 40
+#: the loosest periodicity of an evaluation, and the factor on the residual's largest component
+LOOSE_PERIODICITY, PERIODICITY_FORCING = 1e-3, 0.1
 
 
 @dataclass(frozen=True)
@@ -50,6 +66,7 @@ class Evaluation:
     tail_power_W: float
     fuselage_download_N: float
     inflow_states: np.ndarray | None = None  # the inflow model's state vector at the end
+    periodicity_target: float = 0.0  # the periodicity the march was asked to reach
 
 
 @dataclass(frozen=True)
@@ -68,8 +85,9 @@ class _Problem:
     """The residual of the six trim equations at one flight condition."""
 
     def __init__(self, aircraft: Aircraft, model: RotorModel, c, steps_per_rev: int, periodicity: float,
-                 max_revs: int, fuselage=None):
+                 max_revs: int, fuselage=None, heading_rate_rad_s: float = 0.0, bank_rad: float = 0.0):
         self.aircraft, self.model, self.c = aircraft, model, c
+        self.heading_rate, self.bank = heading_rate_rad_s, bank_rad
         self.steps, self.periodicity, self.max_revs = steps_per_rev, periodicity, max_revs
         self.fuselage = fuselage  # the grid's Level1Interference (its stations are the model's) or None
         self.marches = 0
@@ -97,20 +115,25 @@ class _Problem:
             return uniform
         return FreeFlightPetersHe(uniform, self.model.wake, np.asarray(seed, dtype=float))
 
-    def evaluate(self, x: np.ndarray, state: MarchState, seed) -> Evaluation:
+    def evaluate(self, x: np.ndarray, state: MarchState, seed,
+                 periodicity: float | None = None) -> Evaluation:
+        """The residual at ``x`` from ``state`` and inflow ``seed``, marched to ``periodicity`` (default:
+        the trim's)."""
         ac, c = self.aircraft, self.c
+        periodicity = self.periodicity if periodicity is None else periodicity
         flow = body_flow(ac, float(c.airspeed[0]), float(c.climb[0]), float(x[4]), float(x[5]))
         inflow = self.inflow_model(x, flow, seed)
+        rates = shaft_rates(ac, self.heading_rate, float(x[4]), self.bank + float(x[5]))
         wt = WindTunnelCondition(flow.mu_x, flow.mu_y, flow.mu_z, inflow.main_mean(seed), float(c.density[0]),
-                                 float(c.sound[0]))
-        res = _periodic(self.model, Controls(*map(float, x[:3])), wt, state, self.steps, self.periodicity,
+                                 float(c.sound[0]), rates.roll_rad_s, rates.pitch_rad_s)
+        res = _periodic(self.model, Controls(*map(float, x[:3])), wt, state, self.steps, periodicity,
                         self.max_revs, inflow)
         self.marches += 1
         if not (np.isfinite(res.hub_roll_N_m) and np.isfinite(res.hub_pitch_N_m)):
             raise TrimError("the flap modes carry no root moment: hub moments unknown")
         roll, pitch = res.hub_roll_N_m, res.hub_pitch_N_m
         if self.model.hub_moments is not None:  # force summation, Eqs. 4.27-4.29
-            roll, pitch = self.model.hub_moments(res)
+            roll, pitch = self.model.hub_moments(res, (rates.roll_rad_s, rates.pitch_rad_s))
         hub = RotorHubLoads(res.thrust_N, res.force_x_N, res.force_y_N, res.torque_N_m, roll, pitch,
                             res.beta1c_rad, res.beta1s_rad)
         states = np.array(res.state.inflow, dtype=float)
@@ -119,7 +142,12 @@ class _Problem:
         r, download = balance(ac, float(c.density[0]), float(c.weight[0]), float(x[4]), float(x[5]), flow,
                               hub, float(lam[0]), float(tail.side_force_N))
         return Evaluation(x.copy(), r, res, lam, hub, float(tail.thrust_N), float(tail.power_W), download,
-                          states)
+                          states, periodicity)
+
+    def loose(self, residual: np.ndarray) -> float:
+        """The periodicity for the next evaluation from the current residual (module docstring)."""
+        scaled = PERIODICITY_FORCING * float(np.max(np.abs(residual)))
+        return min(LOOSE_PERIODICITY, max(self.periodicity, scaled))
 
 
 def reduced_level1_jacobian(aircraft: Aircraft, grid: RotorGrid, x1: np.ndarray, c, step: float = 1e-6):
@@ -137,46 +165,57 @@ def reduced_level1_jacobian(aircraft: Aircraft, grid: RotorGrid, x1: np.ndarray,
 def free_flight_trim(aircraft: Aircraft, model: RotorModel, condition: level1.FlightCondition,
                      grid: RotorGrid, *, steps_per_rev: int = 72, tolerance: float = 2e-6,
                      periodicity: float = 1e-6, max_iterations: int = 20, max_revs: int = 60,
-                     start: np.ndarray | None = None) -> FreeFlightSolution:
+                     start: np.ndarray | None = None, turn_rates: bool = True) -> FreeFlightSolution:
     """Trim at one flight condition (scalars); ``grid`` is the level-1 quadrature used for the starting
     point (its stations should be the model's); ``start`` (6 unknowns, optional) replaces the level-1
-    trim as the first iterate (the Jacobian is still level 1's). Raises :class:`TrimError` when the
-    residual (forces / weight, moments / (weight R)) does not fall below ``tolerance``."""
+    trim as the first iterate (the Jacobian is still level 1's); ``turn_rates``: a banked condition is
+    a steady turn with its body rates in the march (else level 1's apparent-weight turn only). Raises
+    :class:`TrimError` when the residual (forces / weight, moments / (weight R)) does not fall below
+    ``tolerance``."""
     arrays = [np.atleast_1d(np.asarray(getattr(condition, k), dtype=float)) for k in (
         "mass_kg", "airspeed_m_s", "climb_rate_m_s", "altitude_m", "bank_rad", "isa_dev_K", "height_agl_m")]
     c, _ = level1.physical_condition(aircraft, *arrays)
+    bank = float(arrays[4][0])
+    heading_rate = turn_rate_rad_s(float(c.airspeed[0]), bank) if turn_rates else 0.0
     return trim_physical(aircraft, model, c, grid, steps_per_rev=steps_per_rev, tolerance=tolerance,
                          periodicity=periodicity, max_iterations=max_iterations, max_revs=max_revs,
-                         start=start)
+                         start=start, heading_rate_rad_s=heading_rate, bank_rad=bank)
 
 
 def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, steps_per_rev: int = 72,
                   tolerance: float = 2e-6, periodicity: float = 1e-6, max_iterations: int = 20,
-                  max_revs: int = 60, start: np.ndarray | None = None) -> FreeFlightSolution:
+                  max_revs: int = 60, start: np.ndarray | None = None, heading_rate_rad_s: float = 0.0,
+                  bank_rad: float = 0.0) -> FreeFlightSolution:
     """:func:`free_flight_trim` at a physical condition ``c`` of one point (level 1's ``_Condition``:
-    density, speed of sound, speeds, apparent weight, ground-effect factor), e.g. a deck node."""
+    density, speed of sound, speeds, apparent weight, ground-effect factor), e.g. a deck node; a
+    steady turn's heading rate and bank (:mod:`.body_rates`) put its body rates into the march."""
     x1_all, converged, _ = level1.solve(aircraft, c, grid=grid)
     if not converged[0]:
         raise TrimError("the level-1 trim used as the starting point did not converge")
     x1 = x1_all[0]
     jac = reduced_level1_jacobian(aircraft, grid, x1, c)
-    problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage)
+    problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage,
+                       heading_rate_rad_s, bank_rad)
     x_start = x1[:N_TRIM].copy() if start is None else np.asarray(start, dtype=float).copy()
-    ev = problem.evaluate(x_start, initial_state(model), problem.start_states(x1[9], x1[10]))
+    ev = problem.evaluate(x_start, initial_state(model), problem.start_states(x1[9], x1[10]),
+                          LOOSE_PERIODICITY)
     for it in range(1, max_iterations + 1):
         if np.max(np.abs(ev.residual)) < tolerance:
-            return FreeFlightSolution(ev.x, ev, x1, it - 1, problem.marches)
+            if ev.periodicity_target <= periodicity:
+                return FreeFlightSolution(ev.x, ev, x1, it - 1, problem.marches)
+            ev = problem.evaluate(ev.x, ev.result.state, ev.inflow_states)  # finish the march, same x
+            continue
         if problem.marches + N_TRIM + 1 > MAX_MARCHES:  # a deep-stall case: stop, never hang
             break
         step = -np.linalg.solve(jac, ev.residual)
         step *= min(1.0, float(np.min(_MAX_STEP / (np.abs(step) + 1e-30))))
-        new = problem.evaluate(ev.x + step, ev.result.state, ev.inflow_states)
+        new = problem.evaluate(ev.x + step, ev.result.state, ev.inflow_states, problem.loose(ev.residual))
         if np.linalg.norm(new.residual) >= np.linalg.norm(ev.residual):
             jac = _level3_jacobian(problem, ev)
             continue
         jac += np.outer(new.residual - ev.residual - jac @ step, step) / (step @ step)
         ev = new
-    if np.max(np.abs(ev.residual)) < tolerance:
+    if np.max(np.abs(ev.residual)) < tolerance and ev.periodicity_target <= periodicity:
         return FreeFlightSolution(ev.x, ev, x1, it, problem.marches)
     raise TrimError(f"free-flight trim did not converge in {it} iterations / {problem.marches} marches "
                     f"(max residual {np.max(np.abs(ev.residual)):.2e} at {float(c.airspeed[0]):.1f} m/s, "

@@ -21,6 +21,7 @@ from functools import cached_property
 import numpy as np
 import scipy.linalg
 
+from simulators.rotorcraft.fuselage.blas_threads import panel_blas_threads
 from simulators.rotorcraft.fuselage.influence import SelfInfluence, induced_velocity
 from simulators.rotorcraft.fuselage.mesh import PanelMesh
 from simulators.rotorcraft.fuselage.mirror_solve import MirrorLU, mirror_partners
@@ -108,16 +109,18 @@ class PanelSolver:
         return self._influence
 
     def _solve_tangency(self, rhs: np.ndarray, trans: int = 0) -> np.ndarray:
-        """A x = rhs (or A^T x = rhs) with the tangency matrix A, factorised on first use."""
-        if self._lu is None:
-            if self._partner is not None:
-                self._lu = MirrorLU(self.mesh, self._partner)
-            else:
-                self._lu = scipy.linalg.lu_factor(self.influence.normal_matrix(), overwrite_a=True,
-                                                  check_finite=False)
-        if isinstance(self._lu, MirrorLU):
-            return self._lu.solve(rhs, trans)
-        return scipy.linalg.lu_solve(self._lu, rhs, trans=trans, check_finite=False)
+        """A x = rhs (or A^T x = rhs) with the tangency matrix A, factorised on first use (one BLAS
+        thread: :mod:`.blas_threads`)."""
+        with panel_blas_threads():
+            if self._lu is None:
+                if self._partner is not None:
+                    self._lu = MirrorLU(self.mesh, self._partner)
+                else:
+                    self._lu = scipy.linalg.lu_factor(self.influence.normal_matrix(), overwrite_a=True,
+                                                      check_finite=False)
+            if isinstance(self._lu, MirrorLU):
+                return self._lu.solve(rhs, trans)
+            return scipy.linalg.lu_solve(self._lu, rhs, trans=trans, check_finite=False)
 
     def solve(self, onset_m_s: np.ndarray, solution: str = "exact") -> SourceSolution:
         """Source strengths for the onset flow (uniform vector or per-panel (N, 3))."""

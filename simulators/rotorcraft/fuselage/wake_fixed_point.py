@@ -30,22 +30,26 @@ MAX_PASSES = 8
 
 @dataclass(frozen=True)
 class WakeState:
-    """What one trim pass hands to the wake: the trim's outputs and the wake term they produce."""
+    """What one trim pass hands to the wake: the trim's outputs and the wake term they produce, and
+    optionally the trim's own solution object (level 3's ``FreeFlightSolution``, for its loads)."""
 
     raw: dict[str, np.ndarray]
     next_term: np.ndarray
+    solution: object = None
 
 
 @dataclass(frozen=True)
 class WakeFixedPoint:
     """The result of :func:`iterate_wake`: the outputs of the last trim, the wake term it used, the
-    number of trims, the largest change of the term at each pass and whether the tolerance was met."""
+    number of trims, the largest change of the term at each pass, whether the tolerance was met and the
+    last trim's solution object (:attr:`WakeState.solution`)."""
 
     raw: dict[str, np.ndarray]
     wake_term: np.ndarray
     passes: int
     changes: tuple[float, ...]
     converged: bool
+    solution: object = None
 
     @property
     def change(self) -> float:
@@ -69,5 +73,5 @@ def iterate_wake(trim_pass: Callable[[np.ndarray | None], WakeState], *, toleran
         state = trim_pass(term)
         changes.append(float(np.max(np.abs(state.next_term - term))))  # |T_{k+1} - T_k|
         if changes[-1] < tolerance:
-            return WakeFixedPoint(state.raw, term, passes, tuple(changes), True)
-    return WakeFixedPoint(state.raw, term, max_passes, tuple(changes), False)
+            return WakeFixedPoint(state.raw, term, passes, tuple(changes), True, state.solution)
+    return WakeFixedPoint(state.raw, term, max_passes, tuple(changes), False, state.solution)

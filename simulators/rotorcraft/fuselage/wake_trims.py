@@ -124,7 +124,8 @@ def peters_he_inflow(aircraft, model, states: np.ndarray, ground: float) -> Tabu
 def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw) -> WakeFixedPoint:
     """Level-3 free-flight trim of the one-point condition ``c`` with ``rotor`` (level 3's
     ``AircraftRotor``; its grid carries the free-stream interference) and the wake at its fixed point;
-    each pass starts from the previous pass's trim. Raises what ``trim_physical`` raises."""
+    each pass starts from the previous pass's trim. The result's ``solution`` is the last pass's
+    ``FreeFlightSolution`` (its march: flap harmonics, loads). Raises what ``trim_physical`` raises."""
     base, vt = rotor.grid.fuselage, aircraft.main_rotor.tip_speed_m_s
     development = aircraft.fuselage_geometry.rotor_wake
     start: list[np.ndarray | None] = [None]
@@ -140,10 +141,9 @@ def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw) -> Wak
         else:
             inflow = DiscInflow(float(raw["induced_inflow_ratio"][0]) * vt, aircraft.main_rotor.radius_m)
         wind = [float(np.ravel(a)[0]) for a in _wind(c, raw)]
-        return WakeState(raw, wake_inflow_ratio(base, *wind, inflow, vt, development))
+        return WakeState(raw, wake_inflow_ratio(base, *wind, inflow, vt, development), sol)
 
     return iterate_wake(trim_pass)
-
 
 
 def level3_wake_raw(aircraft, rotor, c, trim_physical, level1_style_raw, error=RuntimeError

@@ -2,7 +2,11 @@
 time-marched rotor (docs/rotor-level3.md) in the same output dict as level 1's ``PowerModel``, the
 flap harmonics 0-3 and the flap bending moments against azimuth at named stations (force summation and modal
 curvature, needs elastic flap modes: ``rotor_level3.flap_modes >= 1`` in the aircraft file), with the
-chord bending moments when lag modes run (``rotor_level3.lag_modes >= 1``)."""
+chord bending moments when lag modes run (``rotor_level3.lag_modes >= 1``). With the rotor wake on the
+fuselage (``--fuselage-wake momentum|disc`` or the geometry's ``rotor_wake``) every airspeed is trimmed
+with the wake at its fixed point (simulators/rotorcraft/fuselage/wake_trims.py, the same trim as the
+level-3 decks' nodes and missions) and reports the passes and the last change of the wake term
+(:data:`WAKE_FIELDS`); flap harmonics and loads are those of the last pass's march."""
 
 from __future__ import annotations
 
@@ -19,6 +23,8 @@ MAX_LEVEL3_POINTS = 40
 FLAP_FIELDS = tuple((f"flap_{k}_rad", f"flap_{k}_deg", 1 / DEG_TO_RAD, "{:.3f}")
                     for k in ("2c", "2s", "3c", "3s")) + (
     ("periodicity", "periodicity", 1.0, "{:.1e}"), ("marches", "marches", 1.0, "{:.0f}"))
+#: with the rotor wake on the fuselage: the trims of its fixed point and max |T_k+1 - T_k| (inflow ratio)
+WAKE_FIELDS = (("wake_passes", "wake_passes", 1.0, "{:.0f}"), ("wake_change", "wake_change", 1.0, "{:.1e}"))
 
 
 def parse_stations(text: str | None) -> np.ndarray | None:
@@ -50,16 +56,52 @@ def power_required(aircraft, args, speeds_m_s, loads_stations):
     if loads_stations is not None and rotor.blade is None:
         raise InputError(aircraft.source_file, "rotor_level3.flap_modes",
                          ">= 1 elastic flap mode for --loads (modal-curvature moments)", got=0)
+    from simulators.rotorcraft.fuselage.wake_trims import wake_on
+
+    trim = trim_with_wake if wake_on(aircraft) else trim_level3
     rows = []
     for v in speeds_m_s:
         cond = FlightCondition(mass_kg=args.mass_kg, airspeed_m_s=float(v),
                                climb_rate_m_s=args.climb_fpm * FPM_TO_M_S,
                                altitude_m=args.altitude_ft * FT_TO_M, bank_rad=args.bank_deg * DEG_TO_RAD,
                                isa_dev_K=args.isa_dev_K, height_agl_m=args.height_agl_ft * FT_TO_M)
-        rows.append(trim_level3(aircraft, rotor, cond))
+        rows.append(trim(aircraft, rotor, cond))
     out = {k: np.array([r[0][k] for r in rows]) for k in rows[0][0]}
     loads = None if loads_stations is None else bending_moments(rotor, rows[-1][1], loads_stations, aircraft)
     return out, loads
+
+
+def trim_with_wake(aircraft, rotor, condition):
+    """``(outputs, solution)`` as level 3's ``trim_outputs.trim_level3`` returns them, the trim flown
+    with the rotor wake on the fuselage at its fixed point (``fuselage.wake_trims.level3_wake_trim``),
+    plus :data:`WAKE_FIELDS`. A trim or a wake iteration that does not converge is one line naming the
+    aircraft file's key (as ``trim_level3``)."""
+    from simulators.rotorcraft.fuselage.wake_trims import level3_wake_trim
+    from simulators.rotorcraft.rotor.level1 import trim as level1
+    from simulators.rotorcraft.rotor.level3.free_flight_trim import TrimError, trim_physical
+    from simulators.rotorcraft.rotor.level3.trim_outputs import flap_harmonics, level1_style_raw
+
+    arrays = [np.atleast_1d(np.asarray(getattr(condition, k), dtype=float)) for k in (
+        "mass_kg", "airspeed_m_s", "climb_rate_m_s", "altitude_m", "bank_rad", "isa_dev_K", "height_agl_m")]
+    c, reason = level1.physical_condition(aircraft, *arrays)
+    try:
+        fixed = level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw)
+    except TrimError as error:
+        raise InputError(aircraft.source_file, "rotor_model", "a flight condition the level-3 trim converges "
+                         "at", got=f"level3 with the rotor wake on the fuselage ({error})") from None
+    if not fixed.converged:
+        raise InputError(aircraft.source_file, "fuselage_geometry.rotor_wake",
+                         "a flight condition at which the wake on the fuselage converges",
+                         got=f"{aircraft.fuselage_geometry.rotor_wake} (last change {fixed.change:.2g} "
+                             f"after {fixed.passes} passes)")
+    sol = fixed.solution
+    out = level1.finish(aircraft, fixed.raw, reason, np.array([True]), arrays[4], np.array([sol.iterations]))
+    out = {k: v[0] for k, v in out.items()}
+    res = sol.evaluation.result
+    out.update(flap_harmonics(res.psi, res.tip_flap_rad))
+    out.update(periodicity=res.periodicity, marches=float(sol.marches), wake_passes=float(fixed.passes),
+               wake_change=fixed.change)
+    return out, sol
 
 
 def bending_moments(rotor, solution, stations, aircraft) -> dict:

@@ -174,14 +174,18 @@ def test_level3_peters_he_distribution_feeds_the_wake_and_converges(small_geomet
     assert -0.03 < change < 0.0
 
 
-def test_study_trim_refuses_the_wake_with_the_level3_rotor_in_one_line():
+def test_study_trim_refuses_the_wake_without_the_interference_in_one_line():
+    """The wake on the body needs the body: ``--fuselage-wake`` with the interference off is bad input
+    (one line, exit 2), not silently dropped (both rotors; the level-3 path is
+    tests/fuselage/test_fuselage_trim_level3_wake.py)."""
     import subprocess
     import sys
 
-    argv = ["trim", "studies/aircraft/bo105.yaml", "--mass-kg", "2200", "--airspeed-kt", "20", "--rotor",
-            "level3", "--fuselage-interference", "on", "--fuselage-geometry",
-            "studies/aircraft/bo105-fuselage.yaml", "--fuselage-wake", "momentum"]
-    proc = subprocess.run([sys.executable, "-m", "workflows", *argv], cwd=ROOT, capture_output=True,
-                          text=True, timeout=240)
-    lines = proc.stderr.strip().splitlines()
-    assert proc.returncode == 2 and len(lines) == 1 and "--fuselage-wake" in lines[0], proc.stderr
+    for rotor in ("level1", "level3"):
+        argv = ["trim", "studies/aircraft/bo105.yaml", "--mass-kg", "2200", "--airspeed-kt", "20", "--rotor",
+                rotor, "--fuselage-interference", "off", "--fuselage-wake", "momentum"]
+        proc = subprocess.run([sys.executable, "-m", "workflows", *argv], cwd=ROOT, capture_output=True,
+                              text=True, timeout=240)
+        lines = proc.stderr.strip().splitlines()
+        assert proc.returncode == 2 and len(lines) == 1 and "--fuselage-wake" in lines[0], proc.stderr
+        assert "fuselage-interference on" in lines[0] and proc.stdout == ""

@@ -6,8 +6,9 @@ harmonics; ``--loads 0.2,0.5`` adds its flap bending moments against azimuth at 
 ``--loads-csv FILE``, ``--plot FILE.png``); see docs/rotor-level3.md. ``--fuselage-interference on|off``
 (default: the aircraft file's ``fuselage_interference``) adds the fuselage panel model's inflow to
 either rotor, with the body of the file's ``fuselage_geometry`` or of ``--fuselage-geometry FILE``
-(docs/fuselage.md). Exit codes (the same rule as ``study engine``): 0 when computed, trimmed or
-infeasible (the status and reason say which), 2 for bad input."""
+(docs/fuselage.md); ``--fuselage-wake momentum|disc`` adds the rotor wake on the body, iterated with
+each trim (either rotor) to its fixed point. Exit codes (the same rule as ``study engine``): 0 when
+computed, trimmed or infeasible (the status and reason say which), 2 for bad input."""
 
 from __future__ import annotations
 
@@ -203,17 +204,19 @@ def run(args: argparse.Namespace) -> int:
     if stations is not None and rotor != "level3":
         raise InputError(None, "--loads", "the level-3 rotor (--rotor level3)", got=f"--rotor {rotor}")
     loads = None
+    if args.fuselage_wake not in (None, "off") and not aircraft.fuselage_interference:
+        raise InputError(None, "--fuselage-wake", "off without the fuselage interference (--fuselage-"
+                         "interference on or the aircraft file's fuselage_interference: true)",
+                         got=args.fuselage_wake)
     wake = aircraft.fuselage_geometry.rotor_wake if aircraft.fuselage_interference else "off"
-    if rotor == "level3" and wake != "off":  # its loads come from one free-flight trim (trim_outputs.py)
-        raise InputError(None, "--fuselage-wake", "off with --rotor level3 (study trim flies the rotor wake "
-                         "on the fuselage with the level-1 rotor; missions and decks with both)", got=wake)
-    if rotor == "level3":
+    if rotor == "level3":  # with the wake: at its fixed point (trim_level3.trim_with_wake)
         out, loads = trim_level3.power_required(aircraft, args, speeds_kt * KT_TO_M_S, stations)
     else:
         out = PowerModel(aircraft, decks=False).power_required(
             args.mass_kg, speeds_kt * KT_TO_M_S, args.climb_fpm * FPM_TO_M_S, args.altitude_ft * FT_TO_M,
             args.bank_deg * DEG_TO_RAD, args.isa_dev_K, args.height_agl_ft * FT_TO_M)
-    fields = _FIELDS + (trim_level3.FLAP_FIELDS if rotor == "level3" else ())
+    fields = _FIELDS + (trim_level3.FLAP_FIELDS if rotor == "level3" else ()) + (
+        trim_level3.WAKE_FIELDS if rotor == "level3" and wake != "off" else ())
     rows = _rows(out, _fuel_flow(aircraft, out, speeds_kt * KT_TO_M_S, args), speeds_kt, fields)
     header = {"aircraft": aircraft.name, "rotor_model": rotor,
               "fuselage_interference": aircraft.fuselage_interference, "fuselage_wake": wake,

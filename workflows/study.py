@@ -128,9 +128,8 @@ def _listing(names: Mapping[str, Any], limit: int = 12) -> str:
 # adapter
 
 
-def _parse_adapter(raw: AdapterSection, file: Path) -> tuple[AdapterSpec, Adapter]:
-    config = dict(raw.config or {})
-    return AdapterSpec(raw.name, config), checked_adapter(raw.name, config, file.parent, str(file))
+def _checked_adapter(raw: AdapterSection, file: Path) -> Adapter:
+    return checked_adapter(raw.name, dict(raw.config or {}), file.parent, str(file))
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -230,12 +229,9 @@ def _parse_pipeline(
 # ---------------------------------------------------------------------------------------------------
 
 
-def load_study(path: str | Path) -> Study:
-    """Read and validate a study file (see ``docs/study-files.md``; the schema:
-    :mod:`workflows.study_schema`); nothing is simulated.
-
-    The adapter is instantiated and its ``check()`` validates ``adapter.config``; ties and fixed
-    inputs are checked against its declared inputs, outputs of interest against its outputs."""
+def _study_document(path: str | Path) -> tuple[Path, Any, StudyFile]:
+    """The study file read safely and validated by the study schema: (resolved file, YAML document,
+    :class:`StudyFile`)."""
     file = Path(path)
     document = load_yaml(file, "study file")
     file = file.resolve()
@@ -247,29 +243,46 @@ def load_study(path: str | Path) -> Study:
         name = item.get("name") if isinstance(item, Mapping) else None
         key = f"pipeline.{name}" if isinstance(name, str) and NAME.match(name) else f"pipeline[{i}]"
         validate(PipelineEntry, item, file, key=key, document=document)   # errors named by the step
-    raw = validate(StudyFile, document.data, file, document=document)
-    adapter_spec, adapter = _parse_adapter(raw.adapter, file)
-    inputs = adapter.inputs()
+    return file, document, validate(StudyFile, document.data, file, document=document)
+
+
+def _assemble(file: Path, document: Any, raw: StudyFile, adapter: Adapter | None) -> Study:
+    """The validated :class:`Study` of a schema-valid file. With the checked ``adapter``: ties, fixed
+    inputs, units, ranges and outputs are checked against it and ``uncertain:`` (parameters of its data
+    files) is parsed; without (``None``): ties and outputs are checked among themselves only, and
+    ``uncertain`` is left empty."""
+    inputs = adapter.inputs() if adapter is not None else {}
     variables = study_variables(raw, file, inputs)
     fixed = _fixed(raw, file, inputs, variables)
-    check_units(variables, inputs, file)
-    check_ranges(variables, fixed, adapter, file)
+    if adapter is not None:
+        check_units(variables, inputs, file)
+        check_ranges(variables, fixed, adapter, file)
     names = tuple(v.name for v in variables)
-    outputs = study_outputs(raw, file, adapter.outputs(), names)
+    outputs = study_outputs(raw, file, adapter.outputs() if adapter is not None else {}, names)
     items = document.data.get("pipeline") or []
     pipeline = _parse_pipeline(raw, items, file, names, {o.name: o.sense for o in outputs})
-    from workflows.sensitivity.uncertain import parse_uncertain  # the uncertain: section (issue 17)
+    uncertain: tuple = ()
+    if adapter is not None:
+        from workflows.sensitivity.uncertain import parse_uncertain  # the uncertain: section (issue 17)
 
-    uncertain = parse_uncertain(document.data.get("uncertain"), file, adapter)
-    return Study(
-        name=raw.name,
-        description=raw.description or "",
-        file=file,
-        adapter=adapter_spec,
-        variables=variables,
-        fixed=fixed,
-        outputs=outputs,
-        pipeline=pipeline,
-        checked=adapter,
-        uncertain=uncertain,
-    )
+        uncertain = parse_uncertain(document.data.get("uncertain"), file, adapter)
+    return Study(name=raw.name, description=raw.description or "", file=file,
+                 adapter=AdapterSpec(raw.adapter.name, dict(raw.adapter.config or {})), variables=variables,
+                 fixed=fixed, outputs=outputs, pipeline=pipeline, checked=adapter, uncertain=uncertain)
+
+
+def read_study(path: str | Path) -> Study:
+    """Validate a study file as data only: the study schema, the variables (ties among themselves),
+    fixed inputs, outputs and every step's options; the adapter is not built (``checked`` is None,
+    ``uncertain`` empty), so the report can read a study without its simulator."""
+    return _assemble(*_study_document(path), None)
+
+
+def load_study(path: str | Path) -> Study:
+    """Read and validate a study file (see ``docs/study-files.md``; the schema:
+    :mod:`workflows.study_schema`); nothing is simulated.
+
+    The adapter is instantiated and its ``check()`` validates ``adapter.config``; ties and fixed
+    inputs are checked against its declared inputs, outputs of interest against its outputs."""
+    file, document, raw = _study_document(path)
+    return _assemble(file, document, raw, _checked_adapter(raw.adapter, file))

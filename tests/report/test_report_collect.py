@@ -30,6 +30,41 @@ def test_study_info_bad_files(tmp_path):
         load_study_info(bad)
 
 
+def test_study_info_is_the_validated_study_read_without_its_adapter(campaign, monkeypatch):
+    """The report's study is the validated :class:`Study` (``read_study``: the objects ``load_study``
+    builds before the adapter; step options parsed by their models), read with no adapter built: this
+    campaign's adapter configuration names no mission, so the adapter could not be built at all."""
+    import yaml
+
+    import workflows.study as study_module
+
+    def no_adapter(*_a, **_k):
+        raise AssertionError("the report built the adapter")
+
+    monkeypatch.setattr(study_module, "checked_adapter", no_adapter)
+    info = load_study_info(campaign.study_file)
+    assert isinstance(info.study, study_module.Study) and info.study.checked is None
+    written = yaml.safe_load(campaign.study_file.read_text())["pipeline"][0]
+    doe = info.pipeline[0]
+    assert doe.raw == {k: v for k, v in written.items() if k not in ("name", "step")}
+    assert type(doe.options).__name__ == "DoeOptions" and doe.options.samples == written["samples"]
+    with pytest.raises(InputError, match="adapter.config.mission"):
+        monkeypatch.undo()
+        study_module.load_study(campaign.study_file)     # what building the adapter would have said
+
+
+def test_study_info_refuses_a_bad_step_option(campaign, tmp_path):
+    """A step option the pipeline would refuse is refused by the report too (one schema, one message)."""
+    import yaml
+
+    study = yaml.safe_load(campaign.study_file.read_text())
+    study["pipeline"][0]["samples"] = -3
+    bad = campaign.study_file.parent / "bad_option.yaml"
+    bad.write_text(yaml.safe_dump(study, sort_keys=False))
+    with pytest.raises(InputError, match=r"pipeline\.doe\.samples"):
+        load_study_info(bad)
+
+
 def test_counts_baseline_and_verified_runs(campaign):
     data = collect_from_records(load_study_info(campaign.study_file), campaign.summary, campaign.records,
                                 campaign.results)

@@ -96,7 +96,10 @@ def test_a_study_without_selection_or_noise_outputs(make_campaign, fast_figures)
     steps = c.summary["steps"]
     del steps["pick"]
     c.study["outputs"] = {"fuel_kg": {"units": "kg", "sense": "minimise"}, "mission_time_s": {"units": "s"}}
-    c.study["pipeline"] = [p for p in c.study["pipeline"] if p["step"] != "select"]
+    # the study file must validate (the report reads it through read_study): no step names epnl_db;
+    # the run's entries of epnl_opt and the front stay in summary.json (steps it no longer declares)
+    c.study["pipeline"] = [p for p in c.study["pipeline"] if p["step"] in ("doe", "surrogate")
+                           or p["name"] == "fuel_opt"]
     import yaml
 
     c.study_file.write_text(yaml.safe_dump(c.study, sort_keys=False))

@@ -27,7 +27,6 @@ from workflows.report.study_info import (  # noqa: F401 - re-exported: the repor
     Area,
     Corridor,
     OutputInfo,
-    PipelineItem,
     StudyInfo,
     VariableInfo,
     as_float,
@@ -279,7 +278,7 @@ def _step_results(study: StudyInfo, summary: Mapping[str, Any], entries: Mapping
     """The results of the study's steps, of the entries of steps it no longer declares (shown by
     their recorded kind) and of the selections made with ``study select`` after the run."""
     steps = tuple(
-        step_result(p.name, p.kind, p.options, entries.get(p.name), path=f"steps.{p.name}")
+        step_result(p.name, p.kind, p.raw, entries.get(p.name), path=f"steps.{p.name}")
         for p in study.pipeline
     )
     # Entries of steps that the study no longer declares are still shown (by their recorded kind).

@@ -1,8 +1,9 @@
 """What the report says about the study file: its variables, outputs, pipeline, adapter and the data
 files the adapter configuration names (with content hashes), the populated areas of a mission study
 (``adapter.config.noise.areas``) and the route corridors its waypoint variables span (Fig. 7.3 of
-Goulos 2012). The study file is validated by the study schema, the noise settings and the mission by
-their own loaders (the same validated objects the adapter simulates).
+Goulos 2012). The study is :func:`workflows.study.read_study`'s validated :class:`~workflows.study.Study`
+(the adapter-independent half of ``load_study``: nothing here parses the study file); the noise
+settings and the mission are read by their own validating loaders, the ones the adapter uses.
 """
 
 from __future__ import annotations
@@ -12,14 +13,13 @@ import math
 import os
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from simulators.data_file import load_yaml, validate
-from simulators.errors import InputError
+from simulators.data_file import load_yaml
 from simulators.rotorcraft.noise.settings import Area
-from workflows.study import OutputSpec, Variable, study_outputs, study_variables
+from workflows.study import OutputSpec, Study, Variable, read_study
 
 #: the report's design variables and outputs are the study's validated ones (:mod:`workflows.study`)
 VariableInfo = Variable
@@ -41,32 +41,28 @@ def units_from_name(name: str) -> str:
 
 
 @dataclass(frozen=True)
-class PipelineItem:
-    """One pipeline step as the study file declares it."""
-
-    name: str
-    kind: str
-    options: Mapping[str, Any] = field(default_factory=dict)
-
-
-@dataclass(frozen=True)
 class StudyInfo:
-    """What the report says about the study file itself."""
+    """The report's view of the validated study (:func:`workflows.study.read_study`: the same objects
+    the adapter is built from, no parsing here) and the provenance of its files: the file as named, its
+    SHA-256 and the data files its adapter configuration names (config key path, file, sha256 prefix)."""
 
-    name: str
+    study: Study
     file: str
     sha256: str
-    description: str
-    adapter: str
-    adapter_config: Mapping[str, Any]
-    data_files: tuple[tuple[str, str, str], ...]   # (config key path, file, sha256 prefix)
-    variables: tuple[VariableInfo, ...]
-    outputs: tuple[OutputInfo, ...]
-    pipeline: tuple[PipelineItem, ...]
+    data_files: tuple[tuple[str, str, str], ...]
+
+    name = property(lambda self: self.study.name)
+    variables = property(lambda self: self.study.variables)
+    outputs = property(lambda self: self.study.outputs)
+    #: the pipeline's steps (:class:`workflows.study.StepSpec`; ``raw``: the options as written)
+    pipeline = property(lambda self: self.study.pipeline)
+    adapter = property(lambda self: self.study.adapter.name)
+    adapter_config = property(lambda self: self.study.adapter.config)
+    base_dir = property(lambda self: self.study.base_dir)
 
     @property
-    def base_dir(self) -> Path:
-        return Path(self.file).resolve().parent
+    def description(self) -> str:
+        return self.study.description.strip()
 
     def output_units(self, name: str) -> str:
         """The study's units of an output, or else the unit its name ends with (the project names
@@ -142,37 +138,14 @@ def _referenced_files(found: list[tuple[str, str, str]], base_dir: Path) -> list
 
 
 def load_study_info(path: str | Path) -> StudyInfo:
-    """The study file for the report header, validated by the study schema
-    (:mod:`workflows.study_schema`; the adapter is not instantiated, so a report can be written without
-    the simulator): variables, outputs, pipeline, adapter, the data files its configuration names, and
-    the file's SHA-256."""
-    from workflows.study_schema import StudyFile
-
+    """The study file for the report header, validated by :func:`workflows.study.read_study` (the
+    adapter is not built, so a report can be written without the simulator), with the file's SHA-256
+    and the data files its configuration names."""
     path = Path(path)
-    document = load_yaml(path, "study file")
-    if not isinstance(document.data, Mapping):
-        raise InputError(path, "", "a YAML mapping (a study)", got=type(document.data).__name__)
-    raw = validate(StudyFile, document.data, path, document=document)
-    config = dict(raw.adapter.config or {})
-    files = _data_files(config, path.resolve().parent, "adapter.config")
-    variables = study_variables(raw, path, {})      # no adapter: ties checked among themselves
-    outputs = study_outputs(raw, path, {}, tuple(v.name for v in variables))
-    items = document.data.get("pipeline") or []
-    pipeline = [PipelineItem(entry.name, str(entry.step), {k: v for k, v in item.items()
-                                                           if k not in ("name", "step")})
-                for entry, item in zip(raw.pipeline or (), items, strict=True)]
-    return StudyInfo(
-        name=raw.name,
-        file=str(path),
-        sha256=_sha256(path),
-        description=(raw.description or "").strip(),
-        adapter=raw.adapter.name,
-        adapter_config=config,
-        data_files=tuple(files + _referenced_files(files, path.resolve().parent)),
-        variables=variables,
-        outputs=outputs,
-        pipeline=tuple(pipeline),
-    )
+    study = read_study(path)
+    files = _data_files(dict(study.adapter.config), study.base_dir, "adapter.config")
+    return StudyInfo(study=study, file=str(path), sha256=_sha256(path),
+                     data_files=tuple(files + _referenced_files(files, study.base_dir)))
 
 
 def _config_path(study: StudyInfo, key: str) -> Path:

@@ -292,8 +292,10 @@ class Campaign(CampaignReads):
         order = {k: i for i, k in enumerate(keys)}
         return sorted(claimed, key=order.__getitem__)
 
-    def release(self, keys: Iterable[str]) -> None:
-        """Give back claimed keys that were not finished (e.g. after Ctrl-C): they become ``pending``."""
+    def release(self, keys: Iterable[str], *, every_owned: bool = False) -> None:
+        """Give back claimed keys that were not finished (e.g. after Ctrl-C): they become ``pending``;
+        ``every_owned``: also every other row this store object still holds ``running`` (a stop that
+        came between a claim and the caller's record of it)."""
         keys = list(keys)
         with self._transaction() as db:
             db.executemany(
@@ -301,6 +303,9 @@ class Campaign(CampaignReads):
                 "status = 'running' AND owner = ?",
                 [(k, self.owner) for k in keys],
             )
+            if every_owned:
+                db.execute("UPDATE evaluations SET status = 'pending', owner = NULL WHERE "
+                           "status = 'running' AND owner = ?", (self.owner,))
 
     def finish(
         self,

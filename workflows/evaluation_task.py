@@ -99,6 +99,8 @@ class _Interrupts:
     guarded = False
     seen = False
     signum = signal.SIGINT  # the signal that stopped the run (SIGINT or SIGTERM)
+    deferred = 0  # depth of deferred_interrupts() blocks
+    held = False  # a signal came inside one: raised at its end
 
 
 def sigint_guard() -> contextlib.AbstractContextManager[None]:
@@ -115,11 +117,14 @@ def sigint_guard() -> contextlib.AbstractContextManager[None]:
 
         def on_signal(signum, frame):
             _Interrupts.seen, _Interrupts.signum = True, signum
+            if _Interrupts.deferred:
+                _Interrupts.held = True
+                return
             raise KeyboardInterrupt
 
         previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         was = _Interrupts.guarded
-        _Interrupts.guarded, _Interrupts.seen = True, False
+        _Interrupts.guarded, _Interrupts.seen, _Interrupts.held = True, False, False
         try:
             yield
         finally:
@@ -128,6 +133,22 @@ def sigint_guard() -> contextlib.AbstractContextManager[None]:
             _Interrupts.guarded = was
 
     return guard()
+
+
+@contextlib.contextmanager
+def deferred_interrupts() -> Iterator[None]:
+    """A short piece of the run loop's bookkeeping that a stop must not split (claimed keys and the
+    list that remembers them, a finished outcome and its commit): under :func:`sigint_guard`, a SIGINT
+    or SIGTERM arriving inside is held and raised as ``KeyboardInterrupt`` at the block's end. Never
+    around an evaluation or a wait (the stop must stay prompt)."""
+    _Interrupts.deferred += 1
+    try:
+        yield
+    finally:
+        _Interrupts.deferred -= 1
+    if _Interrupts.held and not _Interrupts.deferred:
+        _Interrupts.held = False
+        raise KeyboardInterrupt
 
 
 def interrupted() -> bool:

@@ -23,6 +23,7 @@ from simulators.errors import InputError
 from workflows.campaign import Campaign, adapter_identity, evaluation_keys
 from workflows.decks import build_decks
 from workflows.design_space import DesignSpace
+from workflows.evaluation_task import deferred_interrupts
 from workflows.evaluator import AdapterRecipe, Evaluator, Outcome, Progress, interrupted, sigint_guard
 from workflows.step_timing import last_computed
 from workflows.steps import step_class
@@ -191,8 +192,9 @@ class Context:
                     waiting = [k for k in still if k not in simulated]
         finally:
             unfinished = claimed + (self.evaluator.in_flight() if self._evaluator is not None else [])
-            if unfinished:
-                self.campaign.release(unfinished)
+            if unfinished or interrupted():
+                with deferred_interrupts():  # a second Ctrl-C does not split the release either
+                    self.campaign.release(unfinished, every_owned=True)
                 if self._evaluator is not None:
                     self._evaluator.close()
             progress.close()
@@ -223,19 +225,23 @@ class Context:
         start = 0
         while start < len(candidates) or claimed or evaluator.in_flight():
             while evaluator.has_room() and (claimed or start < len(candidates)):
-                if not claimed:
-                    claimed.extend(
-                        self.campaign.claim(candidates[start : start + chunk], retry_failed=retry_failed)
-                    )
-                    start += chunk
-                    continue
-                key = claimed.pop(0)
-                evaluator.submit(key, inputs_of[key])
+                with deferred_interrupts():  # a claimed key is always in `claimed` or in flight
+                    if not claimed:
+                        claimed.extend(
+                            self.campaign.claim(candidates[start : start + chunk], retry_failed=retry_failed)
+                        )
+                        start += chunk
+                        continue
+                    key = claimed[0]
+                    evaluator.submit(key, inputs_of[key])
+                    claimed.pop(0)
             if evaluator.in_flight():
-                for outcome in evaluator.collect():
-                    self._commit(outcome)
-                    simulated.add(outcome.key)
-                    progress.update(outcome.status)
+                outcomes = evaluator.collect()
+                with deferred_interrupts():  # outcomes out of the pool are committed, all of them
+                    for outcome in outcomes:
+                        self._commit(outcome)
+                        simulated.add(outcome.key)
+                        progress.update(outcome.status)
             if interrupted():  # a Ctrl-C the model swallowed: stop all the same
                 raise KeyboardInterrupt
 

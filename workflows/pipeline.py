@@ -33,8 +33,8 @@ from workflows.steps.results import earlier_result
 from workflows.steps.results.codec import to_entry
 from workflows.study import Study
 from workflows.summary_file import SUMMARY_NAME as SUMMARY_NAME
+from workflows.summary_file import read_study_summary, write_summary
 from workflows.summary_file import read_summary as read_summary
-from workflows.summary_file import write_summary
 
 _WAIT_S = 0.2
 
@@ -337,7 +337,7 @@ def run_pipeline(
     """Run every step of the study in order; returns the final summary (also in ``summary.json``)."""
     results = Path(results_dir) if results_dir is not None else default_results_dir(study)
     results.mkdir(parents=True, exist_ok=True)
-    previous = read_summary(results)
+    previous = read_study_summary(results, study.name)   # another study's summary: refused, kept
     summary: dict[str, Any] = {
         "study": study.name,
         "file": str(study.file),

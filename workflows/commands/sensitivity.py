@@ -51,16 +51,17 @@ def _plan(study, method: str | None, steps: dict) -> list[tuple[str, Sensitivity
 
 
 def main(args: argparse.Namespace) -> int:
-    from workflows.pipeline import Context, RunOptions, read_summary, write_summary
+    from workflows.pipeline import Context, RunOptions, write_summary
     from workflows.steps.results.codec import to_entry
     from workflows.steps.sensitivity import SensitivityStep
+    from workflows.summary_file import read_study_summary
 
     jobs = positive_int(args.jobs, "--jobs")
     study = load(args)
     folder = results_folder(args, study)
     folder.mkdir(parents=True, exist_ok=True)
-    summary = read_summary(folder)
-    if summary.get("study") != study.name:
+    summary = read_study_summary(folder, study.name)    # another study's summary: refused, kept
+    if not summary:
         summary = {"study": study.name, "file": str(study.file), "steps": {}}
     steps = summary.setdefault("steps", {})
     entries: dict[str, Any] = {}

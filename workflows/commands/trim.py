@@ -133,6 +133,11 @@ def _aircraft(args: argparse.Namespace, aircraft):
                                                args.fuselage_wake))
 
 
+#: the heaviest mass `study trim` trims, in MTOWs: the level-1 rotor has no stall limit, so far above
+#: MTOW its trim returns numbers of no meaning (at 1e6 kg a negative thrust; at 1e308 kg overflows)
+MAX_MASS_PER_MTOW = 10.0
+
+
 def _check_condition(args: argparse.Namespace) -> None:
     """The flight condition's options within the models' ranges (one line, exit 2, otherwise)."""
     from simulators.rotorcraft.atmosphere import CEILING_M
@@ -199,6 +204,10 @@ def run(args: argparse.Namespace) -> int:
     stations = trim_level3.parse_stations(args.loads)
     _check_outputs(args, is_range, stations)
     aircraft = _aircraft(args, load_aircraft(args.aircraft))
+    if args.mass_kg > MAX_MASS_PER_MTOW * aircraft.mtow_kg:   # beyond it the trim overflows (1e308 kg)
+        raise InputError(None, "--mass-kg", f"a mass of at most {MAX_MASS_PER_MTOW:g} x the aircraft's MTOW "
+                         f"({MAX_MASS_PER_MTOW * aircraft.mtow_kg:.0f} kg; above MTOW the trim is reported "
+                         "infeasible)", got=args.mass_kg)
     rotor = aircraft.rotor_model
     if stations is not None and rotor != "level3":
         raise InputError(None, "--loads", "the level-3 rotor (--rotor level3)", got=f"--rotor {rotor}")

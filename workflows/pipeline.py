@@ -246,18 +246,8 @@ class Context:
                 raise KeyboardInterrupt
 
     def _commit(self, outcome: Outcome) -> None:
-        self.campaign.finish(
-            outcome.key,
-            status=outcome.status,
-            outputs=outcome.outputs,
-            error=outcome.error,
-            reason=outcome.reason,
-            wall_time_s=outcome.wall_time_s,
-            host=outcome.host,
-            started_at=outcome.started_at,
-            finished_at=outcome.finished_at,
-            series=outcome.series,
-        )
+        """The outcome's row: every field of :class:`Outcome` is a keyword of ``Campaign.finish``."""
+        self.campaign.finish(**vars(outcome))
 
     # -- reading --------------------------------------------------------------------------------------
     def map_tasks(self, function: Callable[[Any], Any], items: list[Any], *, label: str | None = None,

@@ -88,6 +88,9 @@ def test_an_evaluation_asked_for_by_two_steps_is_one_row(campaign):
     assert len(data.evaluations) == len(campaign.records)
     assert data.evaluations.loc[0, "steps"] == "doe,fuel_opt"
     assert data.counts.total == len(campaign.records)
+    said = []
+    collect_from_records(info, campaign.summary, again, campaign.results, log=said.append)
+    assert f"report: {len(campaign.records)} evaluations, " in "\n".join(said)   # not one more
 
 
 def test_partial_campaign_without_summary(campaign):

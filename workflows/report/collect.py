@@ -363,7 +363,8 @@ def collect_from_records(
             say(f"report: step {step.name}: {step.problem}")
 
     counts = _counts(steps, entries, records)
-    say(f"report: {len(records)} evaluations, {sum(s.has_run for s in steps)} steps run")
+    # one evaluation asked for by several steps comes once per step (build.records_with_steps)
+    say(f"report: {len({r.key for r in records})} evaluations, {sum(s.has_run for s in steps)} steps run")
     frame, var_cols, out_cols = evaluation_frame(records, study)
 
     runs = _runs(steps, records, study, results_dir)

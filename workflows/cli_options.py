@@ -4,6 +4,7 @@ checking; bad values are :class:`simulators.errors.InputError` naming the option
 from __future__ import annotations
 
 import argparse
+import math
 import os
 from pathlib import Path
 
@@ -100,8 +101,9 @@ def positive_float(text: str | float | None, option: str) -> float | None:
         value = float(text)
     except (TypeError, ValueError):
         raise InputError(None, option, "a positive number of seconds", got=text) from None
-    if not value > 0.0:
-        raise InputError(None, option, "a positive number of seconds", got=text)
+    if not (value > 0.0 and math.isfinite(value)):     # inf: every evaluation failed (time_t overflow)
+        raise InputError(None, option, "a positive, finite number of seconds (leave it out: no limit)",
+                         got=text)
     return value
 
 

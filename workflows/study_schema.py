@@ -121,12 +121,19 @@ class StudyFile(Schema):
             # uncertainty step bounds its own ``samples`` when it parses its options
             if step.samples is None or step.step != "doe":
                 continue
-            key = f"pipeline.{step.name}.samples"
-            if step.samples * len(self.variables) > MAX_PLAN_VALUES:
-                raise input_error(key, f"at most {MAX_PLAN_VALUES:.0e} samples x variables "
-                                  f"({len(self.variables)} variables)", step.samples)
             criterion = (step.model_extra or {}).get("criterion", "maximin")
-            if criterion != "center" and step.samples > MAX_OPTIMISED_SAMPLES:
-                raise input_error(key, f"at most {MAX_OPTIMISED_SAMPLES} samples with criterion "
-                                  f"{criterion} (center allows {MAX_SAMPLES})", step.samples)
+            beyond = doe_plan_limit(step.samples, criterion, len(self.variables))
+            if beyond is not None:
+                raise input_error(f"pipeline.{step.name}.samples", beyond, step.samples)
         return self
+
+
+def doe_plan_limit(samples: int, criterion: str, n_variables: int) -> str | None:
+    """What a DOE plan of ``samples`` rows exceeds (the expected text of its error), or ``None``: at
+    most MAX_PLAN_VALUES samples x variables; MAX_OPTIMISED_SAMPLES unless the criterion is center."""
+    if samples * n_variables > MAX_PLAN_VALUES:
+        return f"at most {MAX_PLAN_VALUES:.0e} samples x variables ({n_variables} variables)"
+    if criterion != "center" and samples > MAX_OPTIMISED_SAMPLES:
+        return (f"at most {MAX_OPTIMISED_SAMPLES} samples with criterion {criterion} "
+                f"(center allows {MAX_SAMPLES})")
+    return None

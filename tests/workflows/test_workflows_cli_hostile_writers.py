@@ -1,7 +1,7 @@
-"""The commands that write a campaign's ``summary.json`` (``study run``, ``study sensitivity``) pointed
-at a ``--results`` folder that holds another study's campaign: one line, exit 2, the other study's
-summary (its steps and its ``study select`` selections, simulated designs recorded nowhere else) left
-as it was. Before, ``run`` replaced it with its own and the selections were gone."""
+"""Careless --results folders. The commands that write a campaign's ``summary.json`` (``study run``,
+``study sensitivity``) pointed at a folder that holds another study's campaign: one line, exit 2, the
+other study's summary (its steps and its ``study select`` selections, simulated designs recorded
+nowhere else) left as it was; before, ``run`` replaced it with its own and the selections were gone."""
 
 from __future__ import annotations
 
@@ -28,3 +28,4 @@ def test_a_folder_of_another_study_is_not_overwritten(tmp_path, write_study, cap
     assert_one_line_error(capsys, code, "summary.json", "'tiny'", "another-study")
     assert json.loads((folder / "summary.json").read_text(encoding="utf-8")) == summary
     assert not (folder / "campaign.sqlite").exists()          # refused before anything ran
+

@@ -23,6 +23,7 @@ from simulators.errors import InputError
 from workflows.campaign import Campaign, adapter_identity, evaluation_keys
 from workflows.decks import build_decks
 from workflows.design_space import DesignSpace
+from workflows.evaluation_task import deferred_interrupts
 from workflows.evaluator import AdapterRecipe, Evaluator, Outcome, Progress, interrupted, sigint_guard
 from workflows.step_timing import last_computed
 from workflows.steps import step_class
@@ -32,8 +33,8 @@ from workflows.steps.results import earlier_result
 from workflows.steps.results.codec import to_entry
 from workflows.study import Study
 from workflows.summary_file import SUMMARY_NAME as SUMMARY_NAME
+from workflows.summary_file import read_study_summary, write_summary
 from workflows.summary_file import read_summary as read_summary
-from workflows.summary_file import write_summary
 
 _WAIT_S = 0.2
 
@@ -191,8 +192,9 @@ class Context:
                     waiting = [k for k in still if k not in simulated]
         finally:
             unfinished = claimed + (self.evaluator.in_flight() if self._evaluator is not None else [])
-            if unfinished:
-                self.campaign.release(unfinished)
+            if unfinished or interrupted():
+                with deferred_interrupts():  # a second Ctrl-C does not split the release either
+                    self.campaign.release(unfinished, every_owned=True)
                 if self._evaluator is not None:
                     self._evaluator.close()
             progress.close()
@@ -223,35 +225,29 @@ class Context:
         start = 0
         while start < len(candidates) or claimed or evaluator.in_flight():
             while evaluator.has_room() and (claimed or start < len(candidates)):
-                if not claimed:
-                    claimed.extend(
-                        self.campaign.claim(candidates[start : start + chunk], retry_failed=retry_failed)
-                    )
-                    start += chunk
-                    continue
-                key = claimed.pop(0)
-                evaluator.submit(key, inputs_of[key])
+                with deferred_interrupts():  # a claimed key is always in `claimed` or in flight
+                    if not claimed:
+                        claimed.extend(
+                            self.campaign.claim(candidates[start : start + chunk], retry_failed=retry_failed)
+                        )
+                        start += chunk
+                        continue
+                    key = claimed[0]
+                    evaluator.submit(key, inputs_of[key])
+                    claimed.pop(0)
             if evaluator.in_flight():
-                for outcome in evaluator.collect():
-                    self._commit(outcome)
-                    simulated.add(outcome.key)
-                    progress.update(outcome.status)
+                outcomes = evaluator.collect()
+                with deferred_interrupts():  # outcomes out of the pool are committed, all of them
+                    for outcome in outcomes:
+                        self._commit(outcome)
+                        simulated.add(outcome.key)
+                        progress.update(outcome.status)
             if interrupted():  # a Ctrl-C the model swallowed: stop all the same
                 raise KeyboardInterrupt
 
     def _commit(self, outcome: Outcome) -> None:
-        self.campaign.finish(
-            outcome.key,
-            status=outcome.status,
-            outputs=outcome.outputs,
-            error=outcome.error,
-            reason=outcome.reason,
-            wall_time_s=outcome.wall_time_s,
-            host=outcome.host,
-            started_at=outcome.started_at,
-            finished_at=outcome.finished_at,
-            series=outcome.series,
-        )
+        """The outcome's row: every field of :class:`Outcome` is a keyword of ``Campaign.finish``."""
+        self.campaign.finish(**vars(outcome))
 
     # -- reading --------------------------------------------------------------------------------------
     def map_tasks(self, function: Callable[[Any], Any], items: list[Any], *, label: str | None = None,
@@ -310,6 +306,23 @@ def _now() -> str:
     return datetime.now(UTC).isoformat(timespec="seconds")
 
 
+def _doe_with_samples(options: Any, samples: int, n_variables: int) -> Any:
+    """A doe step's options with ``samples`` replaced, within the limits a study file's are held to
+    (its options' model, the plan limits of :func:`workflows.study_schema.doe_plan_limit`), the error
+    naming --samples."""
+    from simulators.data_file import validate
+    from workflows.study_schema import doe_plan_limit
+
+    try:
+        new = validate(type(options), {**options.model_dump(), "samples": samples}, None)
+    except InputError as error:
+        raise InputError(None, "--samples", error.expected, got=samples) from None
+    beyond = doe_plan_limit(samples, new.criterion, n_variables)
+    if beyond is not None:
+        raise InputError(None, "--samples", beyond, got=samples)
+    return new
+
+
 def with_samples(study: Study, samples: int | None) -> Study:
     """The study with ``samples`` of every ``doe`` step replaced (``--samples``)."""
     if samples is None:
@@ -317,9 +330,8 @@ def with_samples(study: Study, samples: int | None) -> Study:
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
         raise InputError(None, "--samples", "a positive integer", got=samples)
     pipeline = tuple(
-        dataclasses.replace(spec, options=spec.options.model_copy(update={"samples": samples}))
-        if spec.kind == "doe"
-        else spec
+        dataclasses.replace(spec, options=_doe_with_samples(spec.options, samples, len(study.variables)))
+        if spec.kind == "doe" else spec
         for spec in study.pipeline
     )
     return dataclasses.replace(study, pipeline=pipeline)
@@ -331,7 +343,7 @@ def run_pipeline(
     """Run every step of the study in order; returns the final summary (also in ``summary.json``)."""
     results = Path(results_dir) if results_dir is not None else default_results_dir(study)
     results.mkdir(parents=True, exist_ok=True)
-    previous = read_summary(results)
+    previous = read_study_summary(results, study.name)   # another study's summary: refused, kept
     summary: dict[str, Any] = {
         "study": study.name,
         "file": str(study.file),

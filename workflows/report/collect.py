@@ -27,7 +27,6 @@ from workflows.report.study_info import (  # noqa: F401 - re-exported: the repor
     Area,
     Corridor,
     OutputInfo,
-    PipelineItem,
     StudyInfo,
     VariableInfo,
     as_float,
@@ -279,7 +278,7 @@ def _step_results(study: StudyInfo, summary: Mapping[str, Any], entries: Mapping
     """The results of the study's steps, of the entries of steps it no longer declares (shown by
     their recorded kind) and of the selections made with ``study select`` after the run."""
     steps = tuple(
-        step_result(p.name, p.kind, p.options, entries.get(p.name), path=f"steps.{p.name}")
+        step_result(p.name, p.kind, p.raw, entries.get(p.name), path=f"steps.{p.name}")
         for p in study.pipeline
     )
     # Entries of steps that the study no longer declares are still shown (by their recorded kind).
@@ -364,7 +363,8 @@ def collect_from_records(
             say(f"report: step {step.name}: {step.problem}")
 
     counts = _counts(steps, entries, records)
-    say(f"report: {len(records)} evaluations, {sum(s.has_run for s in steps)} steps run")
+    # one evaluation asked for by several steps comes once per step (build.records_with_steps)
+    say(f"report: {len({r.key for r in records})} evaluations, {sum(s.has_run for s in steps)} steps run")
     frame, var_cols, out_cols = evaluation_frame(records, study)
 
     runs = _runs(steps, records, study, results_dir)

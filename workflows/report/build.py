@@ -8,6 +8,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from workflows.figure_render import Runner, deferred
 from workflows.report.assemble import build_document
 from workflows.report.collect import ReportData, collect_from_records, load_study_info
 from workflows.report.export import FORMATS, ReportFiles, write_report
@@ -75,10 +76,12 @@ def make_report(
     predictors: Mapping[str, Callable] | None = None,
     log: Callable[[str], None] | None = None,
     pareto_models: Mapping[str, Any] | None = None,
+    runner: Runner | None = None,
 ) -> tuple[ReportData, ReportFiles, float]:
     """Collect, lay out and write a report; returns the data, the files and the elapsed seconds.
     ``summary``, ``records``, ``predictors`` (surfaces) and ``pareto_models`` default to what
-    ``results_dir`` holds."""
+    ``results_dir`` holds. ``runner``: where the figures are drawn (``runner(function, items)``, e.g. the
+    study's workers; default: here, one after the other), the same bytes either way."""
     t0 = time.perf_counter()
     results_dir = Path(results_dir)
     say = log or (lambda _m: None)
@@ -97,6 +100,8 @@ def make_report(
         from workflows.report.explorer import load_pareto_models
 
         pareto_models = load_pareto_models(results_dir, summary)
-    document = build_document(data, options, predictors=predictors, log=say, pareto_models=pareto_models)
+    with deferred(runner, say):  # the figures are pickled as laid out, drawn together at the end
+        document = build_document(data, options, predictors=predictors, log=say,
+                                  pareto_models=pareto_models)
     files = write_report(document, data, out_dir, formats=formats, log=say)
     return data, files, time.perf_counter() - t0

@@ -9,7 +9,6 @@ figure has a title, and a legend wherever more than one thing is drawn.
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -22,9 +21,10 @@ import numpy as np  # noqa: E402
 from matplotlib import patheffects  # noqa: E402
 
 from simulators.rotorcraft.units import FT_TO_M, KT_TO_M_S  # noqa: E402
+from workflows import figure_render  # noqa: E402
 from workflows.report.collect import Area, Corridor, Run  # noqa: E402
 
-DPI = 130  # sharp enough on paper (A4 text width ~ 6.7 in -> ~ 870 px across), moderate page size
+DPI = figure_render.DPI
 COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 # One colour per shown evaluation (baseline first), the same in every profile and map.
 RUN_COLOURS = ("#1b1b1b", "#ff7f0e", "#d62728", "#e377c2", "#17becf", "#bcbd22", "#8c564b", "#9467bd")
@@ -48,13 +48,9 @@ class Figure:
 
 
 def render(fig: plt.Figure, name: str, title: str, caption: str = "") -> Figure:
-    """Render a matplotlib figure to PNG and SVG and close it."""
-    png, svg = io.BytesIO(), io.BytesIO()
-    fig.savefig(png, format="png", dpi=DPI, bbox_inches="tight")
-    with plt.rc_context({"svg.fonttype": "none"}):  # text stays text: searchable, editable in a paper
-        fig.savefig(svg, format="svg", bbox_inches="tight", metadata={"Date": None})
-    plt.close(fig)
-    return Figure(name, title, png.getvalue(), svg.getvalue(), caption)
+    """Render a matplotlib figure to PNG and SVG and close it (deferred to the study's workers inside
+    :func:`workflows.figure_render.deferred`)."""
+    return figure_render.render(fig, lambda png, svg: Figure(name, title, png, svg, caption))
 
 
 # -------------------------------------------------------------------------------------------- series

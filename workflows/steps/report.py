@@ -94,7 +94,9 @@ class ReportStep(Step):
         data, files, elapsed = make_report(
             study_file, results, out, formats=opts.formats, options=opts.report, summary=summary,
             records=records_with_steps(ctx.records, requesting_steps(ctx.summary, summary)),
-            predictors=load_predictors(ctx, summary), log=ctx.log)
+            predictors=load_predictors(ctx, summary), log=ctx.log,
+            runner=lambda function, items: ctx.map_tasks(function, items, label=f"{self.name}:figures",
+                                                         unit="figure"))
         return ReportResult(
             folder=str(out),
             html=str(files.html) if files.html else None,

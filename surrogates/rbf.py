@@ -133,17 +133,35 @@ class RBFSurface(Surface):
             return loo_by_refit(fresh, self.training_X(), self.y_)
         u = self.X_unit_
         n = u.shape[0]
-        phi = KERNELS[self.kernel](self._epsilon() * cdist(u, u))
-        p = _monomials(u, self.degree)
-        q = p.shape[1]
-        a = np.zeros((n + q, n + q))
-        a[:n, :n] = phi
-        a[:n, n:] = p
-        a[n:, :n] = p.T
-        a_inv = np.linalg.inv(a)
+        a_inv = _system_inverse(self.kernel, self._epsilon(), self.degree, u)
+        q = a_inv.shape[0] - n
         y2 = self.y_.reshape(n, -1)
         rhs = np.vstack([y2, np.zeros((q, y2.shape[1]))])
         w = (a_inv @ rhs)[:n]
         residual = w / np.diag(a_inv)[:n, None]
         out = y2 - residual
         return out.reshape(self.y_.shape)
+
+
+_LAST_INVERSE: list[tuple[tuple[str, float, int], np.ndarray, np.ndarray]] = []
+
+
+def _system_inverse(kernel: str, epsilon: float, degree: int, u: np.ndarray) -> np.ndarray:
+    """The inverse of the interpolation system [[Phi, P], [P^T, 0]] (Rippa 1999's LOO). The outputs of a
+    surface set fitted on the same designs with the same kernel share it: the last one is kept and
+    reused when kernel, epsilon, degree and the (unit) designs are equal, the same numbers as computed
+    anew (the same operations on the same arrays)."""
+    key = (kernel, float(epsilon), int(degree))
+    if _LAST_INVERSE and _LAST_INVERSE[0][0] == key and np.array_equal(_LAST_INVERSE[0][1], u):
+        return _LAST_INVERSE[0][2]
+    n = u.shape[0]
+    p = _monomials(u, degree)
+    q = p.shape[1]
+    a = np.zeros((n + q, n + q))
+    a[:n, :n] = KERNELS[kernel](epsilon * cdist(u, u))
+    a[:n, n:] = p
+    a[n:, :n] = p.T
+    a_inv = np.linalg.inv(a)
+    a_inv.flags.writeable = False
+    _LAST_INVERSE[:] = [(key, u.copy(), a_inv)]
+    return a_inv

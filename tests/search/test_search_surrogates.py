@@ -310,3 +310,22 @@ def test_no_type_branching_on_surrogates_outside_the_package():
         if pattern.search(line)
     ]
     assert hits == []
+
+
+def test_rbf_loo_of_outputs_on_the_same_designs_inverts_once(data, monkeypatch):
+    """Outputs fitted on the same designs share the interpolation system's inverse (one inversion for
+    both); a surface on other designs or with another kernel gets its own, never a stale one: every
+    LOO still equals the brute-force refits."""
+    import surrogates.rbf as rbf
+
+    X, y, lower, upper = data
+    inversions = []
+    real_inv = np.linalg.inv
+    monkeypatch.setattr(rbf.np.linalg, "inv", lambda a: inversions.append(a.shape) or real_inv(a))
+    cases = [(X, y, "cubic"), (X, y**2, "cubic"), (X[:40], y[:40], "cubic"), (X[:40], y[:40], "quintic"),
+             (X, 2.0 * y, "cubic")]
+    for Xc, yc, kernel in cases:
+        surface = RBFSurface(kernel=kernel, lower=lower, upper=upper).fit(Xc, yc)
+        expected = loo_by_refit(RBFSurface(kernel=kernel, lower=lower, upper=upper), Xc, yc)
+        np.testing.assert_allclose(surface.loo_predictions(), expected, rtol=0, atol=1e-6)
+    assert len(inversions) == 4  # the second output on the first designs reused the first inverse

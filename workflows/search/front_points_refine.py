@@ -29,14 +29,17 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize
 
-from workflows.search.sqp import BatchedDifferences
+from workflows.search.sqp import AnalyticDerivatives, BatchedDifferences
 
 
 @dataclass(frozen=True)
 class PointHooks:
     """``simulate(X)``: simulated outputs (or None) per row; ``refit()``: surfaces refitted on every
     simulation; ``predict(surfaces, X)``: every output, ``{name: array}``; ``error(pred, sim,
-    surfaces)``: the refinement criterion (percent); ``to_unit``/``from_unit``: (n, d) arrays."""
+    surfaces)``: the refinement criterion (percent); ``to_unit``/``from_unit``: (n, d) arrays, an
+    affine map; ``columns(surfaces, X, names)``: predictions (n, len(names)) of ``names`` only (None:
+    from ``predict``); ``gradients(surfaces, X, names)``: their gradients (n, len(names), d) in design
+    units, or None where some surface has no analytic gradient (hook None: forward differences)."""
 
     simulate: Callable[[np.ndarray], list[dict[str, float] | None]]
     refit: Callable[[], Any]
@@ -45,6 +48,8 @@ class PointHooks:
     to_unit: Callable[[np.ndarray], np.ndarray]
     from_unit: Callable[[np.ndarray], np.ndarray]
     log: Callable[[str], None] = lambda message: None
+    columns: Callable[[Any, np.ndarray, Sequence[str]], np.ndarray] | None = None
+    gradients: Callable[[Any, np.ndarray, Sequence[str]], np.ndarray | None] | None = None
 
 
 @dataclass
@@ -70,18 +75,81 @@ def _t(F: np.ndarray, s: np.ndarray, span: np.ndarray) -> np.ndarray:
     return np.max((np.atleast_2d(F) - s) / span, axis=1)
 
 
-def _local_min(fun, u0: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+def _local_min(fun, u0: np.ndarray, lo: np.ndarray, hi: np.ndarray, jac=None) -> np.ndarray:
     """Minimise the max-type ``fun`` (rows of objectives already scaled) in the box by SLSQP on the
-    epigraph ``min t s.t. t >= fun_j(u)`` from ``u0`` (capped at 100 iterations)."""
-    diff = BatchedDifferences(fun)
-    z0 = np.append(u0, float(np.max(fun(u0[None])[0])))
-    cons = {"type": "ineq", "fun": lambda z: z[-1] - diff.value(z[:-1]),
-            "jac": lambda z: np.column_stack([-diff.jac(z[:-1]), np.ones(len(diff.value(z[:-1])))])}
+    epigraph ``min t s.t. t >= fun_j(u)`` from ``u0`` (capped at 100 iterations); ``jac(u)``: the
+    analytic Jacobian (k, n) of ``fun`` at one design (None: forward differences of step 1e-7)."""
+    deriv = BatchedDifferences(fun) if jac is None else AnalyticDerivatives(fun, jac)
+    f0 = float(np.max(deriv.value(u0)))
+    z0 = np.append(u0, f0)
+    cons = {"type": "ineq", "fun": lambda z: z[-1] - deriv.value(z[:-1]),
+            "jac": lambda z: np.column_stack([-deriv.jac(z[:-1]), np.ones(len(deriv.value(z[:-1])))])}
     bounds = [*zip(lo, hi, strict=True), (None, None)]
     res = minimize(lambda z: z[-1], z0, jac=lambda z: np.eye(len(z))[-1], method="SLSQP", bounds=bounds,
                    constraints=[cons], options={"maxiter": 100, "ftol": 1e-10})
     u = np.clip(res.x[:-1], lo, hi)
-    return u if np.max(fun(u[None])[0]) <= np.max(fun(u0[None])[0]) else u0
+    return u if np.max(fun(u[None])[0]) <= f0 else u0
+
+
+class _Objectives:
+    """The surfaces' objectives of the study (minimised, ``signs`` applied) and, where available,
+    their gradients in the unit cube, through the hooks."""
+
+    def __init__(self, hooks: PointHooks, surfaces, names: Sequence[str], signs: np.ndarray) -> None:
+        self.hooks, self.surfaces, self.names, self.signs = hooks, surfaces, list(names), signs
+        x0, x1 = hooks.from_unit(np.zeros((1, 1))), hooks.from_unit(np.ones((1, 1)))
+        self.du = np.asarray(x1 - x0, float).reshape(-1)   # dx/du of the affine map
+        self.analytic = hooks.gradients is not None
+
+    def decide(self, X: np.ndarray) -> None:
+        """Whether the gradients are analytic, asked once at the designs ``X`` (the centres)."""
+        if self.analytic:
+            self.analytic = self.hooks.gradients(self.surfaces, X, self.names) is not None
+
+    def values(self, X: np.ndarray) -> np.ndarray:
+        if self.hooks.columns is not None:
+            return np.asarray(self.hooks.columns(self.surfaces, X, self.names), float) * self.signs
+        pred = self.hooks.predict(self.surfaces, X)
+        return np.column_stack([pred[n] for n in self.names]) * self.signs
+
+    def unit_jacobian(self, u: np.ndarray) -> np.ndarray | None:
+        """d objectives / du (k, n) at one design ``u``; None without analytic gradients."""
+        if not self.analytic:
+            return None
+        G = self.hooks.gradients(self.surfaces, self.hooks.from_unit(u[None]), self.names)
+        return np.asarray(G, float)[0] * self.signs[:, None] * self.du[None, :]
+
+
+def _candidates(active: Sequence[PointRefinement], obj: _Objectives, hooks: PointHooks, signs: np.ndarray,
+                span: np.ndarray, sweep: int) -> tuple[list[np.ndarray], list[float], list[bool]]:
+    """Per active point the design to simulate (the surfaces' minimum of ``t`` in its box, or a probe),
+    the predicted decrease of ``t`` and whether it is a probe; the surfaces' values at every centre
+    are predicted in one batch."""
+    names = obj.names
+    centres = np.array([p.x for p in active], dtype=float)
+    at_centres = obj.values(centres)
+    obj.decide(centres)
+    cands, predicted_gain, probes = [], [], []
+    for p, f_centre in zip(active, at_centres, strict=True):
+        uc = hooks.to_unit(p.x[None])[0]
+        lo, hi = np.clip(uc - p.radius, 0, 1), np.clip(uc + p.radius, 0, 1)
+        bias = f_centre - np.array([p.simulated[n] for n in names], dtype=float) * signs
+
+        def fun(U, bias=bias, ref=p.reference):
+            return (obj.values(hooks.from_unit(U)) - bias - ref) / span
+
+        def jac(u):
+            return obj.unit_jacobian(u) / span[:, None]
+
+        u = _local_min(fun, uc, lo, hi, jac if obj.analytic else None)
+        probe = bool(np.max(np.abs(u - uc)) < 1e-6)
+        if probe:
+            rng = np.random.default_rng(1000 * sweep + p.index)
+            u = np.clip(uc + rng.uniform(-0.5 * p.radius, 0.5 * p.radius, uc.size), 0, 1)
+        probes.append(probe)
+        cands.append(hooks.from_unit(u[None])[0])
+        predicted_gain.append(p.t - float(np.max(fun(u[None])[0])))
+    return cands, predicted_gain, probes
 
 
 def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], signs: np.ndarray,
@@ -98,29 +166,14 @@ def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], 
         if not active:
             break
         surfaces = hooks.refit()
-        cands, predicted_gain, probes = [], [], []
-        for p in active:
-            uc = hooks.to_unit(p.x[None])[0]
-            lo, hi = np.clip(uc - p.radius, 0, 1), np.clip(uc + p.radius, 0, 1)
-            bias = objs({n: v[0] for n, v in hooks.predict(surfaces, p.x[None]).items()}) - objs(p.simulated)
-
-            def fun(U, bias=bias, ref=p.reference, surfaces=surfaces):
-                pred = hooks.predict(surfaces, hooks.from_unit(U))
-                F = np.column_stack([pred[n] for n in names]) * signs - bias
-                return (F - ref) / span
-
-            u = _local_min(fun, uc, lo, hi)
-            probe = bool(np.max(np.abs(u - uc)) < 1e-6)
-            if probe:
-                rng = np.random.default_rng(1000 * sweep + p.index)
-                u = np.clip(uc + rng.uniform(-0.5 * p.radius, 0.5 * p.radius, uc.size), 0, 1)
-            probes.append(probe)
-            cands.append(hooks.from_unit(u[None])[0])
-            predicted_gain.append(p.t - float(np.max(fun(u[None])[0])))
+        obj = _Objectives(hooks, surfaces, names, signs)
+        cands, predicted_gain, probes = _candidates(active, obj, hooks, signs, span, sweep)
         sims = hooks.simulate(np.array(cands))
         used += len(cands)
-        for p, x, gain, sim, probe in zip(active, cands, predicted_gain, sims, probes, strict=True):
-            pred = {n: float(v[0]) for n, v in hooks.predict(surfaces, x[None]).items()}
+        at_cands = hooks.predict(surfaces, np.array(cands))
+        for i, (p, x, gain, sim, probe) in enumerate(zip(active, cands, predicted_gain, sims, probes,
+                                                          strict=True)):
+            pred = {n: float(v[i]) for n, v in at_cands.items()}
             t = float(_t(objs(sim), p.reference, span)[0]) if sim else float("inf")
             err = hooks.error(pred, sim, surfaces) if sim else float("inf")
             actual = p.t - t
@@ -142,6 +195,7 @@ def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], 
             p.radius = p.radius * 0.5 if ratio < 0.25 else p.radius
             if p.radius < 1e-3:
                 p.active = False
-        hooks.log(f"point refinement sweep {sweep}: {len(cands)} simulated, "
+        hooks.log(f"point refinement sweep {sweep}: {len(cands)} simulated "
+                  f"({'analytic' if obj.analytic else 'forward-difference'} gradients), "
                   f"{sum(p.converged for p in points)} of {len(points)} points within the threshold")
     return used

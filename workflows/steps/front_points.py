@@ -37,7 +37,17 @@ def _hooks(ctx: StepContext, step: str, o, surfaces, sweeps: Progress) -> PointH
                                       min_nugget=krg_nuggets(surfaces, r.nugget)),
         predict=lambda s, X: s.predict(np.asarray(X, float)),
         error=error, to_unit=ctx.space.to_unit, from_unit=ctx.space.from_unit,
-        log=lambda message: ctx.log(f"{step}: {message}"))
+        log=lambda message: ctx.log(f"{step}: {message}"),
+        columns=lambda s, X, names: s.predict_matrix(np.asarray(X, float), names),
+        gradients=_gradients)
+
+
+def _gradients(surfaces, X, names):
+    """The surfaces' analytic gradients (n, k, d) of ``names`` at ``X``; None where one has none."""
+    available = getattr(surfaces, "gradients_available", None)
+    if available is None or not available(list(names)):
+        return None
+    return surfaces.gradient_matrix(np.asarray(X, float), list(names))
 
 
 def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[str, Any]) -> dict[str, Any]:

@@ -27,7 +27,9 @@ class FrontRefinement:
     None: every fitted output; ``point_sweeps``: sweeps of the per-point trust regions on the
     reported front's points above the threshold (:mod:`workflows.search.front_points_refine`; 0:
     none); ``exclude_above_pct``: simulated points whose RSM error is still above it are excluded
-    from the front (None: kept, flagged)."""
+    from the front (None: kept, flagged); ``points``: subproblems of the rounds' fronts (None: the
+    step's ``points``; fewer keep the refits' data spread out, and the reported front is then solved
+    again with the step's ``points`` on the reported round's surfaces, ``workflows.steps.pareto``)."""
 
     max_error_pct: float = 0.5
     budget: int = 60
@@ -36,6 +38,7 @@ class FrontRefinement:
     nugget: float = 1e-5
     point_sweeps: int = 0
     exclude_above_pct: float | None = None
+    points: int | None = None
 
 
 @dataclass(frozen=True)

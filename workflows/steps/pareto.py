@@ -83,7 +83,7 @@ class ParetoStep(Step):
     """NBI front on the surfaces; selected points simulated."""
 
     kind = "pareto"
-    version = "6"  # 6: NBI subproblems on the surfaces' analytic gradients
+    version = "7"  # 7: per-point trust regions on analytic gradients; refine.points
     upstream = ("search.surrogate",)
     artifact_shape = {"X": (list, np.ndarray), "F": (list, np.ndarray), "predicted": dict, "anchors": dict,
                       "utopia": list, "nadir": list, "infeasible": list}
@@ -106,7 +106,7 @@ class ParetoStep(Step):
             if starts is not None:
                 ctx.log(f"{self.name}: anchors start from the verified optima of {', '.join(starts)}")
             anchors_x = None if starts is None else [ctx.space.as_vector(d) for d in starts.values()]
-            result = self._solve(ctx, surfaces, anchors_x=anchors_x)
+            result = self._solve(ctx, surfaces, anchors_x=anchors_x, points=self._round_points())
             saved = self._front(surfaces, result)
             if o.refine is not None:
                 saved = self._refine(ctx, surfaces, result, saved)
@@ -230,16 +230,22 @@ class ParetoStep(Step):
         predicted = np.asarray(saved["F"]) * sign
         return front_indicators(kept_sim, predicted, utopia, nadir).as_dict()
 
-    def _solve(self, ctx: StepContext, surfaces, *, anchors_x=None, warm_start=None):
+    def _round_points(self) -> int:
+        """Subproblems of the refinement rounds' fronts (``refine.points``, default the step's)."""
         o: ParetoOptions = self.options
+        return o.points if o.refine is None or o.refine.points is None else o.refine.points
+
+    def _solve(self, ctx: StepContext, surfaces, *, anchors_x=None, warm_start=None, points=None):
+        o: ParetoOptions = self.options
+        points = o.points if points is None else points
         problem = surface_problem(
             surfaces, ctx.space.lower, ctx.space.upper, o.objectives, o.senses, o.search.constraints
         )
         if o.method == "nsga2":
             with ctx.progress(o.nsga2.generations, f"{self.name}:nsga2", unit="generation") as bar:
-                return nsga2_front(problem, o.points, o.nsga2, progress=bar.advance)
-        nbi = NBI(n_points=o.points, anchor_sae=o.search.sae())
-        n_sub = len(lattice_for(len(o.objectives), o.points))
+                return nsga2_front(problem, points, o.nsga2, progress=bar.advance)
+        nbi = NBI(n_points=points, anchor_sae=o.search.sae())
+        n_sub = len(lattice_for(len(o.objectives), points))
         bar = ctx.progress(n_sub, f"{self.name}:nbi", unit="subproblem")
         try:
             return nbi.solve(problem, anchors_x=anchors_x, warm_start=warm_start,
@@ -292,7 +298,7 @@ class ParetoStep(Step):
             simulate=simulate,
             refit=lambda s: refit_with_step(ctx, s, o.search.surrogate, self.name,
                                             min_nugget=krg_nuggets(s, o.refine.nugget)),
-            solve=lambda s, warm: self._solve(ctx, s, warm_start=warm),
+            solve=lambda s, warm: self._solve(ctx, s, warm_start=warm, points=self._round_points()),
             front=self._front,
             log=lambda message: ctx.log(f"{self.name}: {message}"),
         )
@@ -300,9 +306,18 @@ class ParetoStep(Step):
             out = refine_front(front, surfaces, result, o.refine, hooks, o.objectives, o.senses)
         finally:
             rounds.close()
-        return {**out.front, "reported_round": out.reported_round, "rounds": out.rounds,
-                "extra_simulations": out.extra_simulations, "simulations": out.simulations,
-                "converged": out.converged, "stalled": out.stalled, "surfaces": out.surfaces}
+        front, final = out.front, None
+        if self._round_points() != o.points:   # the reported round's surfaces, the step's points
+            ctx.log(f"{self.name}: the front of round {out.reported_round} solved again with {o.points} "
+                    f"points on its surfaces, {o.verify} of them simulated")
+            front = self._front(out.surfaces, self._solve(ctx, out.surfaces,
+                                                          anchors_x=out.front["anchors"]["designs"]))
+            front["verified"] = verified_indices(len(front["X"]), o.verify)
+            final = len(front["verified"])
+        return {**front, "final_simulations": final, "reported_round": out.reported_round,
+                "rounds": out.rounds, "extra_simulations": out.extra_simulations,
+                "simulations": out.simulations, "converged": out.converged, "stalled": out.stalled,
+                "surfaces": out.surfaces}
 
 
 def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[str, Any]:
@@ -322,6 +337,8 @@ def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[st
         "exclude_above_pct": r.exclude_above_pct,
         "point_refinement": saved.get("point_refinement"),
         "point_simulations": saved.get("point_simulations"),
+        "round_points": r.points,
+        "final_simulations": saved.get("final_simulations"),
     }
 
 

@@ -71,6 +71,7 @@ class FrontRefinementSchema(StepOptions):
     point_sweeps: Annotated[integer(ge=0, le=50), Expected("an integer in [0, 50]")] \
         = FrontRefinement.point_sweeps
     exclude_above_pct: Annotated[real(gt=0.0), Expected("a positive percentage or null")] | None = None
+    points: Annotated[integer(ge=3), Expected("an integer >= 3 (the rounds' subproblems)")] | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -91,7 +92,7 @@ class FrontRefinementSchema(StepOptions):
     def refinement(self, verify: int) -> FrontRefinement:
         per_round = verify if self.per_round is None else None if self.per_round == "all" else self.per_round
         return FrontRefinement(self.max_error_pct, self.budget, per_round, self.outputs, self.nugget,
-                               self.point_sweeps, self.exclude_above_pct)
+                               self.point_sweeps, self.exclude_above_pct, self.points)
 
 
 class ParetoSchema(SearchSchema):

@@ -137,7 +137,9 @@ class RefinementRound:
 class FrontRefinementSummary:
     """The refinement options (threshold in percent, budget, points per round: a number or ``all``,
     criterion outputs: None for all), every round, the simulations (beyond the first round, in all),
-    whether it converged or stalled, and the round whose front is reported."""
+    whether it converged or stalled, and the round whose front is reported; with ``refine.points``
+    the rounds' subproblems (``round_points``) and the simulations of the reported front solved
+    again with the step's points beyond its round's (``final_simulations``)."""
 
     max_error_pct: float
     budget: int
@@ -153,6 +155,8 @@ class FrontRefinementSummary:
     exclude_above_pct: float | None = omitted_if_none()
     point_refinement: list[PointRefinementRecord] | None = omitted_if_none()
     point_simulations: int | None = omitted_if_none()
+    round_points: int | None = omitted_if_none()
+    final_simulations: int | None = omitted_if_none()
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -1,9 +1,15 @@
 """Issue 12 targets on the 14-variable ZDT1 and ZDT2 problems (Zitzler, Deb & Thiele, Evol. Comput.
 8, 2000; fronts f2 = 1 - sqrt(f1) and f2 = 1 - f1^2, x2..x14 = 0) with a 200-sample DOE: the kept
-simulated front has no dominated point, lies within GD 0.005 of the true front and covers it (IGD
-0.025; normalised by the true utopia (0, 0) and nadir (1, 1)), is evenly spread (spacing CV <= 0.3),
-and every selection (trade 0 to 1 by 0.1, accepted f1 increases of 1 % to 50 % of its range)
-simulates within 0.01 of the true front."""
+simulated front has no dominated point, lies on the true front and covers it (GD and IGD <= 0.005,
+normalised by the true utopia (0, 0) and nadir (1, 1)), is evenly spread (spacing CV <= 0.3), and
+every selection (trade 0 to 1 by 0.1, accepted f1 increases of 1 % to 50 % of its range) simulates
+within 0.01 of the true front.
+
+IGD <= 0.005 needs about 80 evenly spread points or more: IGD also measures coverage, and N points
+along a front of arc length ~1.48 leave the true front's points about a quarter spacing, 1.48 / (4 (N
+- 1)), from the nearest (0.018 for 21 points). The front has 101 points, all simulated; the
+refinement rounds solve 41 (``refine: {points: 41}``: 101 clustered front points per round made the
+cubic-RBF refits oscillate), and the reported round's surfaces give the 101-point front."""
 
 from __future__ import annotations
 
@@ -42,8 +48,8 @@ def study(tmp_path, kind: str):
         "pipeline:",
         "  - {name: doe, step: doe, samples: 200, seed: 1}",
         "  - {name: rsm, step: surrogate, data: doe, method: rbf}",
-        "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 21, verify: 21,",
-        "     refine: {budget: 84, per_round: all}}",
+        "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 101, verify: 101,",
+        "     refine: {budget: 84, per_round: all, points: 41}}",
         "  - {name: front_model, step: pareto_model, pareto: front}",
     ]
     path = tmp_path / "study.yaml"
@@ -70,12 +76,11 @@ def test_zdt14_front_and_selections(tmp_path, capsys, kind):
         assert not np.any(np.all(others <= f, axis=1) & np.any(others < f, axis=1))
     t = np.linspace(0, 1, 4001)
     reference = np.column_stack([t, true_f2(kind, t)])
-    # on the front: the mean distance of the simulated points to it (GD) within 0.005. The issue's
-    # IGD <= 0.005 cannot hold for 21 points: IGD also measures coverage, and 21 points evenly spread
-    # along a front of arc length ~1.5 leave the true front's points ~spacing / 4 = 0.018 from the
-    # nearest on average; IGD within 0.025 says the points cover the whole front, no gap
+    # on the front (GD: the mean distance of the simulated points to it) and covering it (IGD: the
+    # mean distance of the true front's points to the nearest simulated one), module docstring
+    assert len(F) >= 90 and front["refinement"]["final_simulations"] == 101
     assert gd(F, reference, np.zeros(2), np.ones(2)) <= 0.005
-    assert igd(F, reference, np.zeros(2), np.ones(2)) <= 0.025
+    assert igd(F, reference, np.zeros(2), np.ones(2)) <= 0.005
     assert spacing_cv(F, np.zeros(2), np.ones(2)) <= 0.3
     assert steps["front_model"]["fitted_on"] == "simulations"
     choices = [["--trade", f"{s:.1f}"] for s in np.linspace(0, 1, 11)]

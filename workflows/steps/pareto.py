@@ -13,7 +13,10 @@ all, outputs: [...], nugget: 1e-5, point_sweeps: 0, exclude_above_pct: null}``: 
 docs/search.md on the front
 (:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
 threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`); ``exclude_above_pct``:
-simulated points still above that RSM error are excluded (default: kept and flagged). Each round
+simulated points still above that RSM error are excluded (default: kept and flagged); ``points``:
+the subproblems of the rounds' fronts (default: the step's ``points``; with fewer, the reported front
+is solved again with the step's ``points`` on the reported round's surfaces and its ``verify`` points
+simulated: a dense front without dense clusters of data in the refits). Each round
 simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every point of the
 front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated value is 0, in
 percent of the output's range over the training data) over those points and the ``outputs`` (default:

@@ -44,11 +44,19 @@ def rbf_gradient(model, u: np.ndarray) -> np.ndarray:
     out = eps**2 * np.einsum("mn,mnd->md", slope, diff)
     powers = np.asarray(model.powers)
     if len(powers):
-        s = (u - model._shift) / model._scale
-        for axis in range(u.shape[1]):
-            lowered = powers.copy()
-            factor = lowered[:, axis].astype(float)
-            lowered[:, axis] = np.maximum(lowered[:, axis] - 1, 0)
-            mono = np.prod(s[:, None, :] ** lowered[None, :, :], axis=2) * factor[None, :]
-            out[:, axis] += mono @ poly / model._scale[axis]
+        out += _polynomial_gradient((u - model._shift) / model._scale, powers, poly) / model._scale
+    return out
+
+
+def _polynomial_gradient(s: np.ndarray, powers: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """d/ds_l of ``sum_j a_j prod_k s_k^(p_jk)`` (m, d): every axis at once, ``p_jl s_l^(p_jl - 1)
+    prod_(k != l) s_k^(p_jk)``, in blocks of rows (an (m, d, P, d) power table)."""
+    d = s.shape[1]
+    lowered = np.maximum(powers[None, :, :] - np.eye(d, dtype=powers.dtype)[:, None, :], 0)  # (d, P, d)
+    factor = powers.T.astype(float)                                                         # (d, P)
+    block = max(1, 2**20 // max(1, lowered.size))
+    out = np.empty(s.shape)
+    for i in range(0, s.shape[0], block):
+        mono = np.prod(s[i:i + block, None, None, :] ** lowered[None], axis=3) * factor[None]
+        out[i:i + block] = mono @ poly
     return out

@@ -24,7 +24,10 @@ surfaces refitted on every simulation so far (the step's refit: fixed hyper-para
 
 When the better of the two beats the best simulated design in simulation by more than the trust
 region's agreement tolerance (what it counts as equal), the existing trust region runs from it with
-``budget`` simulations; the best simulated optimum wins. Deterministic: the
+``budget`` simulations; the best simulated optimum wins. "Better" is the hooks' ``promise`` where
+given (the lexicographic stage: a design a little above the objective's limit in another basin is
+promising, and its trust region first restores the limit there,
+:mod:`workflows.search.lexicographic_trust`), else the trust region's merit. Deterministic: the
 candidates come from ``seed``, the surface searches are seeded by the round."""
 
 from __future__ import annotations
@@ -64,12 +67,14 @@ class GlobalHooks:
     ``surface_merit(surfaces, X, best)``: the surfaces' merit at designs ``X`` (n, d), vectorised
     (penalised where the surfaces predict a constraint broken); ``data(surfaces)``: the simulated
     designs the surfaces are fitted on (n, d); ``simulate(X)``: simulate designs ``X`` at once (the
-    campaign store then holds them), returns how many."""
+    campaign store then holds them), returns how many; ``promise(iteration)``: the simulated value
+    that decides whether a round's design starts a trust region (None: the trust region's merit)."""
 
     surface_search: Callable[[Any, int, Any], np.ndarray]
     surface_merit: Callable[[Any, np.ndarray, Any], np.ndarray]
     data: Callable[[Any], np.ndarray]
     simulate: Callable[[np.ndarray], int]
+    promise: Callable[[Any], float] | None = None
 
 
 @dataclass(frozen=True)
@@ -128,8 +133,9 @@ def global_stage(iterations: MutableSequence[dict], hooks: TrustRegionHooks, mor
             it = hooks.verify(surfaces, x, None)
             it["trust_region"] = {"radius": None, "ratio": None, "accepted": False}
             iterations.append(it)
-        pick = a if hooks.merit(iterations[a]) <= hooks.merit(iterations[b]) else b
-        gain = hooks.merit(iterations[best]) - hooks.merit(iterations[pick])
+        promise = more.promise or hooks.merit
+        pick = a if promise(iterations[a]) <= promise(iterations[b]) else b
+        gain = promise(iterations[best]) - promise(iterations[pick])
         improved = bool(np.isfinite(gain) and gain > hooks.agree_tol(iterations[best]))
         hooks.log(f"global round {len(rounds) + 1}: surfaces' optimum {hooks.merit(iterations[a]):.6g}, "
                   f"exploration {hooks.merit(iterations[b]):.6g}, best {hooks.merit(iterations[best]):.6g}")

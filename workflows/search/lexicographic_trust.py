@@ -24,6 +24,10 @@ from workflows.search.sae import SAE
 from workflows.search.surface_problem import OutputConstraint
 from workflows.search.tie_break import PolishResult, TieBreak, global_polish_on_surfaces
 
+#: restoration merit of a design above the limit: this offset plus its excess in tolerances (every
+#: design within the limit ranks before: tie-break sums are sums of outputs over their ranges, O(1))
+RESTORATION_OFFSET = 1.0e6
+
 
 def violates(simulated: Mapping[str, float], constraints: Sequence[OutputConstraint]) -> bool:
     """Whether simulated outputs break an output constraint (a missing or non-finite value does)."""
@@ -42,7 +46,9 @@ class LexicographicGoal:
     back-off of the surfaces' limit, in percent of the centre's simulated objective (at most half the
     centre's slack; 0: none): a candidate the surfaces put on the limit is refused in simulation
     whenever their error there has the wrong sign, so the search keeps that far inside it (an inner
-    approximation of the constraint by the surfaces' accepted error)."""
+    approximation of the constraint by the surfaces' accepted error); ``tolerance``: the tolerance
+    of the limit (objective units; 0: no design above the limit is promising); ``band``: how many
+    tolerances above the limit a design may be and still be promising (module docstring)."""
 
     objective: str
     sense: str
@@ -52,6 +58,8 @@ class LexicographicGoal:
     scales: tuple[float, ...]
     sae: Callable[[int], SAE] | None = None
     margin_pct: float = 0.0
+    tolerance: float = 0.0
+    band: float = 1.0
 
     def _signed(self, value: float, sense: str) -> float:
         return -value if sense == "maximise" else value
@@ -62,10 +70,13 @@ class LexicographicGoal:
 
     def search_slack(self, simulated: Mapping[str, float]) -> float:
         """How far the surfaces' objective may rise above its value at a centre of these simulated
-        outputs: the slack less the back-off (``margin_pct``, at most half the slack)."""
+        outputs: the slack less the back-off (``margin_pct``, at most half the slack; at a centre
+        above the limit, a negative slack less the back-off, at most half the tolerance)."""
         slack = self.slack(simulated)
         margin = self.margin_pct / 100.0 * abs(float(simulated[self.objective]))
-        return slack - min(margin, 0.5 * max(slack, 0.0))
+        if slack < 0:
+            return slack - min(margin, 0.5 * self.tolerance)
+        return slack - min(margin, 0.5 * slack)
 
     def tie_sum(self, values: Mapping[str, float]) -> float:
         return float(sum(self._signed(values[n], s) / sc
@@ -78,9 +89,33 @@ class LexicographicGoal:
             return float("inf")
         return self.tie_sum(sim)
 
+    def excess(self, simulated: Mapping[str, float]) -> float:
+        """How far above the limit the simulated objective is, in tolerances (0 when within)."""
+        return max(-self.slack(simulated), 0.0) / self.tolerance if self.tolerance > 0 else (
+            0.0 if self.slack(simulated) >= 0 else float("inf"))
+
+    def promise(self, iteration: Mapping) -> float:
+        """The simulated tie-break sum of a design within the limit or above it by at most ``band``
+        tolerances (every other constraint met); inf otherwise: whether it may centre a trust region."""
+        sim = iteration.get("simulated")
+        if not sim or violates(sim, self.constraints) or self.excess(sim) > self.band:
+            return float("inf")
+        return self.tie_sum(sim)
+
+    def restoration_merit(self, iteration: Mapping) -> float:
+        """The trust regions' merit: the tie-break sum within the limit, ``RESTORATION_OFFSET`` plus
+        the excess (in tolerances) for a promising design above it, inf otherwise (module docstring)."""
+        merit = self.merit(iteration)
+        if np.isfinite(merit) or not np.isfinite(self.promise(iteration)):
+            return merit
+        return RESTORATION_OFFSET + self.excess(iteration["simulated"])
+
     def agree_tol(self, iteration: Mapping, max_error_pct: float) -> float:
-        """The RSM threshold applied to the centre's tie-break outputs (each relative to its value)."""
+        """The RSM threshold applied to the centre's tie-break outputs (each relative to its value);
+        -inf at a centre above the limit (no candidate converges before the limit is restored)."""
         sim = iteration["simulated"]
+        if not np.isfinite(self.merit(iteration)):
+            return float("-inf")
         return max_error_pct / 100.0 * float(sum(abs(sim[n]) / sc for n, sc in zip(self.tie.outputs,
                                                                                    self.scales, strict=True)))
 
@@ -93,7 +128,8 @@ class LexicographicGoal:
         """The surfaces' lexicographic candidate in ``box`` from the simulated ``centre`` (global in
         the box; the SAE seeded with ``seed_offset``)."""
         scale = float(np.ptp(surfaces.surfaces_[self.objective].y_)) or 1.0
-        slack = max(self.search_slack(centre["simulated"]), 1e-9 * scale)
+        slack = self.search_slack(centre["simulated"])
+        slack = slack if slack < 0 else max(slack, 1e-9 * scale)   # < 0: restore the limit
         x0 = np.clip(np.asarray(x_centre, float), box[0], box[1])
         sae = self.sae(seed_offset) if self.sae is not None else SAE(seed=1 + seed_offset)
         res = global_polish_on_surfaces(surfaces, box[0], box[1], self.objective, self.sense, self.tie,

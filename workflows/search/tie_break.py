@@ -129,20 +129,22 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
     x0 = np.asarray(x0, float)
     # the limit less 1e-4 of the tolerance, for both polishes: SLSQP ends on the constraint to its
     # own tolerance (with analytic gradients exactly on it), and a design a hair above the limit
-    # would be refused in simulation
-    inner = float(tol) * (1.0 - 1e-4)
+    # would be refused in simulation. A negative ``tol`` (a centre above the limit: restore it) has
+    # no local polish (the continuation starts within its limit): the global search only
+    inner = float(tol) - 1e-4 * abs(float(tol))
     limit = float(problem.evaluate(x0[None])[0][0, 0]) + inner
 
     lex = tie_problem(problem, scale, limit)
     tie_sum, cons = lex.objectives, lex.constraints
-    local = polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner)
+    local = (polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner)
+             if inner > 0 else PolishResult(x0, x0, float(tol), None, ()))
     found = hybrid_minimize(lex, sae=sae, x0=x0)
 
     def merit(x):   # the tie-break sum where within the limit (1e-6 of the range), else inf
         g = cons(x[None])[0]
         return float(tie_sum(x[None])[0]) if np.all(g <= 1e-6) else float("inf")
 
-    if merit(found.x) < merit(local.x_after):
+    if merit(found.x) < merit(local.x_after) or inner <= 0:   # restoring: the search's best attempt
         return PolishResult(x0, np.asarray(found.x, float), float(tol), float(tol),
                             (*local.stages, (float(tol), f"global: {found.sqp.message}")))
     return local

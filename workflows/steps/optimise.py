@@ -39,7 +39,7 @@ import numpy as np
 
 from workflows.progress import Progress
 from workflows.search.hybrid import hybrid_minimize
-from workflows.search.lexicographic_trust import LexicographicGoal, violates
+from workflows.search.lexicographic_trust import violates
 from workflows.search.multi_start import Candidate, StartRun, best_run, distinct_starts, run_starts
 from workflows.search.surface_problem import surface_problem
 from workflows.search.tie_break import TieTolerance, tie_tolerance, training_range
@@ -47,9 +47,11 @@ from workflows.search.trust_region import TrustRegionHooks, TrustRegionSettings,
 from workflows.search.verification import refinement_error_pct, rsm_errors_pct, tradeoff_pct
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
-from workflows.steps.optimise_global import GlobalOutcome, objective_merit, polish_merit, run_global
+from workflows.steps.optimise_global import GlobalOutcome, objective_merit, run_global
+from workflows.steps.optimise_incumbent import RecordingContext, better_incumbent, own_candidates
 from workflows.steps.optimise_inputs import objective_loo_rms, refit_steps, steps_read
 from workflows.steps.optimise_options import OptimiseOptions, OptimiseSchema, parse_optimise_options
+from workflows.steps.optimise_polish import lexicographic_stage
 from workflows.steps.optimise_report import (
     polish_entry,
     refinement_entry,
@@ -72,7 +74,7 @@ class OptimiseStep(Step):
     lexicographic optimum (tie-break), verified too."""
 
     kind = "optimise"
-    version = "8"  # 8: SLSQP on the surfaces' analytic gradients
+    version = "9"  # 9: the polish restores the limit from promising designs above it; incumbents
     upstream = ("search.surrogate",)
     artifact_shape = {"iterations": list, "search": dict, "history": dict}
     options_schema = OptimiseSchema
@@ -294,8 +296,8 @@ class OptimiseStep(Step):
         converged = w.converged if g.source is None else g.converged
         return sum(r.used for r in runs) + g.used, converged, g.best, w.result.last or res, start
 
-    def _global(self, ctx: StepContext, iterations, hooks, best: int, interior: bool, search, merit
-                ) -> GlobalOutcome:
+    def _global(self, ctx: StepContext, iterations, hooks, best: int, interior: bool, search, merit,
+                promise=None) -> GlobalOutcome:
         """The stage's global rounds (``refine: {global_rounds: N}``, :mod:`workflows.steps.optimise_global`)
         from its best iteration ``best``; none when ``global_rounds`` is 0."""
         r = self.options.refine
@@ -303,66 +305,16 @@ class OptimiseStep(Step):
             return GlobalOutcome(best, 0, None, None, [])
         trust = self._settings(r.global_budget, interior)
         return run_global(ctx, self.name, iterations, hooks, trust, r, best, self.options.objective, search,
-                          merit, self.options.search.seed)
+                          merit, self.options.search.seed, promise)
 
     def _tolerance(self, ctx: StepContext, surfaces) -> TieTolerance:
         o: OptimiseOptions = self.options
         loo = objective_loo_rms(ctx, o.search.surrogate, o.objective)
         return tie_tolerance(o.tie_break, training_range(surfaces, o.objective), loo)
 
-    def _lexicographic(self, ctx: StepContext, surfaces, iterations, optimum: int) -> dict[str, Any]:
-        """The lexicographic optimum from the objective's verified optimum ``iterations[optimum]``
-        (:mod:`workflows.search.lexicographic_trust`): one surface search (global in the design space),
-        simulated, without ``refine`` (or ``polish_budget: 0``); else trust regions from the optimum
-        and from the best simulated designs within the limit the step can see (the objective stage's,
-        its own and the earlier steps' simulations, the training data), the best simulated wins.
-        Iteration 0 is the optimum."""
-        o: OptimiseOptions = self.options
-        tol = self._tolerance(ctx, surfaces)
-        its = [dict(iterations[optimum])]
-        out = {"iterations": its, "optimum": 0, "used": 0, "converged": None, "limit": None,
-               "tolerance": {"value": tol.value, "source": tol.source, "loo_rms": tol.loo_rms},
-               "source": "objective optimum", "runs": None}
-        if not np.isfinite(self._merit(its[0])):
-            return out
-        sign = -1.0 if o.sense == "maximise" else 1.0
-        out["limit"] = limit = float(its[0]["simulated"][o.objective] + sign * tol.value)
-        goal = LexicographicGoal(o.objective, o.sense, o.tie_break, o.search.constraints, limit,
-                                 tuple(training_range(surfaces, n) for n in o.tie_break.outputs),
-                                 o.search.sae, o.refine.limit_margin_pct if o.refine else 0.0)
-        space = ctx.space
-        if o.refine is None or o.refine.polish_budget == 0:
-            x0 = space.as_vector(its[0]["design"])
-            _, x = goal.search(surfaces, (space.lower, space.upper), its[0], x0)
-            its.append(self._verify(ctx, surfaces, x))
-            out.update(optimum=1 if goal.merit(its[1]) < goal.merit(its[0]) else 0, used=1)
-            return out
-        bar = ctx.progress(None, f"{self.name}:polish", unit="sim")
-        hooks = self._hooks(
-            ctx, surfaces,
-            lambda s, box, offset, c: goal.search(s, box, c, space.as_vector(c["design"]), offset),
-            goal.merit, goal.predicted_merit, lambda c: goal.agree_tol(c, o.refine.max_error_pct), bar)
-        unit = unit_of(ctx)
-        seen = visible_candidates(ctx, visible_steps(ctx, self.name, o.search.surrogate, own=True),
-                                  goal.merit)
-        starts = distinct_starts(Candidate("objective optimum", its[0], goal.merit(its[0]), unit(its[0])),
-                                 seen, o.refine.starts)
-        with bar:
-            runs, win = self._multi_start(ctx, surfaces, its, starts, hooks, o.refine.polish_budget, True,
-                                          goal.merit)
-            g = self._global(ctx, its, hooks, runs[win].optimum, True, lambda s, offset, c: goal.search(
-                s, (space.lower, space.upper), c, space.as_vector(c["design"]), offset)[1],
-                polish_merit(goal, space.as_vector))
-        w = runs[win]
-        out.update(optimum=g.best, used=sum(r.used for r in runs) + g.used,
-                   converged=w.converged if g.source is None else g.converged,
-                   source=g.source or w.start.source,
-                   runs=runs_entry(runs, its, o.objective, win if g.source is None else -1),
-                   global_rounds=g.rounds or None)
-        return out
-
     def _compute(self, ctx: StepContext, surfaces) -> dict[str, Any]:
         o: OptimiseOptions = self.options
+        ctx = RecordingContext(ctx)   # the designs this computation simulates (the incumbents)
         if earlier := refit_steps(ctx, self.name, o):   # the first search sees the earlier simulations too
             surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name, own=False, also=earlier,
                                        min_nugget=krg_nuggets(surfaces, o.refine.nugget))
@@ -379,6 +331,11 @@ class OptimiseStep(Step):
             optimum = len(iterations) - 1
         elif o.refine is not None:
             used, converged, optimum, res, start = self._refine_trust_region(ctx, surfaces, res, iterations)
+            found = own_candidates(ctx, f"step {self.name}", self._merit)
+            if (best := better_incumbent(found, self._merit(iterations[optimum]))) is not None:
+                iterations.append(self._start_iteration(ctx, surfaces, best))
+                optimum, converged = len(iterations) - 1, False
+                start["source"] = f"incumbent ({best.source})"
         return {
             "iterations": iterations,
             "optimum_iteration": optimum,
@@ -386,7 +343,7 @@ class OptimiseStep(Step):
             "extra_simulations": used,
             "refine_converged": converged,
             "polish": None if o.tie_break is None
-            else self._lexicographic(ctx, surfaces, iterations, optimum),
+            else lexicographic_stage(self, ctx, surfaces, iterations, optimum),
             "search": search_summary(res, o.sense),
             "history": search_history(res),
         }

@@ -79,15 +79,17 @@ class GlobalOutcome:
 def run_global(ctx: StepContext, step: str, iterations: list, hooks: TrustRegionHooks,
                trust: TrustRegionSettings, refine, best: int, objective: str,
                search: Callable[[Any, int, Any], np.ndarray],
-               merit: Callable[[Any, np.ndarray, Any], np.ndarray], seed: int) -> GlobalOutcome:
+               merit: Callable[[Any, np.ndarray, Any], np.ndarray], seed: int,
+               promise: Callable[[Any], float] | None = None) -> GlobalOutcome:
     """The global stage of one stage of the step from its best iteration ``best``
-    (:func:`workflows.search.global_stage.global_stage`)."""
+    (:func:`workflows.search.global_stage.global_stage`; ``promise``: its hook)."""
     def simulate(X):
         ctx.evaluate(np.asarray(X, float), step=step)
         return len(X)
 
     more = GlobalHooks(surface_search=search, surface_merit=merit,
-                       data=lambda s: s.surfaces_[objective].training_X(), simulate=simulate)
+                       data=lambda s: s.surfaces_[objective].training_X(), simulate=simulate,
+                       promise=promise)
     settings = GlobalSettings(refine.global_rounds, refine.global_budget, seed=seed)
     rounds, won, used = global_stage(iterations, hooks, more, settings, trust, best)
     k = round_of(rounds, won)

@@ -103,15 +103,27 @@ def check_in_basin_b(entry):
     assert in_b - 1e-6 <= sim["g"] <= in_b + 0.05
 
 
-@pytest.mark.parametrize("seed", [1, 4])
-def test_the_polish_reaches_the_thin_basin_of_the_lexicographic_optimum(tmp_path, seed):
-    """Seed 4: the global stage's design above the limit in B starts a trust region that restores
-    the limit there; seed 1: a DOE design within the limit in B starts the polish's reference run."""
-    check_in_basin_b(run(tmp_path, seed))
+@pytest.fixture(scope="module")
+def seed4_jobs1(tmp_path_factory):
+    """The seed-4 run with one worker (shared by the two tests that read it: one run each test)."""
+    return run(tmp_path_factory.mktemp("thin4"), 4)
 
 
-def test_the_thin_basin_polish_is_reproducible_across_jobs(tmp_path):
-    one, two = (run(tmp_path, 4, jobs, f"r{jobs}") for jobs in (1, 2))
-    assert one["design"] == pytest.approx(two["design"], rel=1e-9)
-    assert one["simulated"] == pytest.approx(two["simulated"], rel=1e-9)
-    assert one["polish"]["source"] == two["polish"]["source"]
+def test_the_polish_restores_the_limit_in_the_thin_basin(seed4_jobs1):
+    """Seed 4: a global-stage design above the limit in B starts a trust region that restores the
+    limit there."""
+    check_in_basin_b(seed4_jobs1)
+    assert seed4_jobs1["polish"]["source"].startswith("global stage")
+
+
+def test_the_polish_starts_from_a_doe_design_in_the_thin_basin(tmp_path):
+    """Seed 1: a DOE design within the limit in B starts the polish's reference run (a restored
+    global-stage design then improves on it)."""
+    check_in_basin_b(run(tmp_path, 1))
+
+
+def test_the_thin_basin_polish_is_reproducible_across_jobs(tmp_path, seed4_jobs1):
+    two = run(tmp_path, 4, jobs=2)
+    assert two["design"] == pytest.approx(seed4_jobs1["design"], rel=1e-9)
+    assert two["simulated"] == pytest.approx(seed4_jobs1["simulated"], rel=1e-9)
+    assert two["polish"]["source"] == seed4_jobs1["polish"]["source"]

@@ -334,8 +334,8 @@ class OptimiseStep(Step):
             found = own_candidates(ctx, f"step {self.name}", self._merit)
             if (best := better_incumbent(found, self._merit(iterations[optimum]))) is not None:
                 iterations.append(self._start_iteration(ctx, surfaces, best))
-                optimum, converged = len(iterations) - 1, False
-                start["source"] = f"incumbent ({best.source})"
+                optimum = len(iterations) - 1     # the trust region's convergence is kept
+                start["incumbent"] = best.source
         return {
             "iterations": iterations,
             "optimum_iteration": optimum,

@@ -85,5 +85,5 @@ def lexicographic_stage(step, ctx, surfaces, iterations, optimum: int) -> dict[s
                  *own_candidates(ctx, f"step {step.name}", goal.merit)]
     if (best := better_incumbent(simulated, goal.merit(its[g.best]))) is not None:
         its.append(step._start_iteration(ctx, surfaces, best))
-        out.update(optimum=len(its) - 1, source=f"incumbent ({best.source})", converged=False)
+        out.update(optimum=len(its) - 1, incumbent=best.source)
     return out

@@ -55,6 +55,7 @@ def polish_entry(o: OptimiseOptions, saved: Mapping[str, Any]) -> dict[str, Any]
         "source": p.get("source"),
         "starts": p.get("runs"),
         "global_rounds": p.get("global_rounds"),
+        "incumbent": p.get("incumbent"),
     }
 
 

@@ -105,13 +105,16 @@ class TrustRegionStart:
     """Where the reported optimum's trust region started: ``search`` (the first verified optimum),
     ``training data (STEP)`` or ``step STEP`` (a simulated design of an earlier step, with its
     design and simulated objective) or ``global stage (round k)``; ``runs``: every trust region of
-    the multi-start; ``global_rounds``: the rounds of the global stage (omitted: none ran)."""
+    the multi-start; ``global_rounds``: the rounds of the global stage (omitted: none ran);
+    ``incumbent``: where the reported optimum came from when it is not a trust region's optimum but
+    a better design the step simulated (:mod:`workflows.steps.optimise_incumbent`; omitted: none)."""
 
     source: str
     design: dict[str, float] | None = omitted_if_none()
     simulated_objective: float | None = omitted_if_none()
     runs: list[StartRunSummary] | None = omitted_if_none()
     global_rounds: list[GlobalRoundSummary] | None = omitted_if_none()
+    incumbent: str | None = omitted_if_none()
 
 
 @dataclass(frozen=True)
@@ -153,7 +156,9 @@ class Polish:
     (None: not refined), the designs before (the objective's optimum) and after, and every iteration;
     ``source``: where the trust region that found the reported design started (``objective
     optimum``, a simulated design the step could see or ``global stage (round k)``), ``starts``:
-    every trust region run, ``global_rounds``: the rounds of the global stage (omitted: none ran)."""
+    every trust region run, ``global_rounds``: the rounds of the global stage (omitted: none ran);
+    ``incumbent``: where the reported design came from when it is a better simulated or visible
+    design than the trust regions' optima (omitted: none)."""
 
     tie_break: list[str]
     tolerance: float
@@ -170,6 +175,7 @@ class Polish:
     source: str | None = omitted_if_none()
     starts: list[StartRunSummary] | None = omitted_if_none()
     global_rounds: list[GlobalRoundSummary] | None = omitted_if_none()
+    incumbent: str | None = omitted_if_none()
 
 
 @dataclass(frozen=True)

@@ -314,7 +314,7 @@ class OptimiseStep(Step):
 
     def _compute(self, ctx: StepContext, surfaces) -> dict[str, Any]:
         o: OptimiseOptions = self.options
-        ctx = RecordingContext(ctx)   # the designs this computation simulates (the incumbents)
+        ctx = RecordingContext(ctx, self.name)   # its own simulations: the refits and incumbents
         if earlier := refit_steps(ctx, self.name, o):   # the first search sees the earlier simulations too
             surfaces = refit_with_step(ctx, surfaces, o.search.surrogate, self.name, own=False, also=earlier,
                                        min_nugget=krg_nuggets(surfaces, o.refine.nugget))

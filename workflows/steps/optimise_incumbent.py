@@ -8,8 +8,11 @@ Scheinberg & Vicente, "Introduction to Derivative-Free Optimization", SIAM 2009,
 best evaluated point of Regis & Shoemaker 2007).
 
 Only the designs this computation of the step simulated count as its own (recorded as they are
-simulated, :class:`RecordingContext`): the campaign's older requests by a step of the same name (an
-earlier version, an interrupted run) would make a resumed campaign differ from a clean one."""
+simulated, :class:`RecordingContext`), for the incumbents and for the refits of its trust regions:
+the campaign's older requests by a step of the same name (an earlier version, an interrupted run)
+would make a resumed campaign differ from a clean one (police: a rerun after a version bump on a
+campaign that held the earlier version's fuel_opt simulations ended at 227.41 kg / 56.73 dB, the
+run before it at 229.10 kg / 51.96 dB, from the same first search)."""
 
 from __future__ import annotations
 
@@ -25,14 +28,24 @@ from workflows.steps.records import simulated_outputs
 
 class RecordingContext:
     """A step context that records every design simulated through it (``simulated``, in order),
-    and delegates everything else to the context it wraps."""
+    answers ``records(step=STEP)`` of its own step ``step`` with those only (each once, in the order
+    first simulated), and delegates everything else to the context it wraps."""
 
-    def __init__(self, ctx):
+    def __init__(self, ctx, step: str):
         self._ctx = ctx
+        self._step = step
         self.simulated: list[Any] = []
 
     def __getattr__(self, name: str):
         return getattr(self._ctx, name)
+
+    def records(self, *, status: str | None = None, step: str | None = None) -> list[Any]:
+        if step != self._step:
+            return self._ctx.records(status=status, step=step)
+        seen: dict[str, Any] = {}
+        for rec in self.simulated:
+            seen.setdefault(rec.key, rec)
+        return [r for r in seen.values() if status is None or r.status == status]
 
     def evaluate(self, X, **kwargs):
         out = self._ctx.evaluate(X, **kwargs)

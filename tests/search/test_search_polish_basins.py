@@ -104,9 +104,16 @@ def check_in_basin_b(entry):
 
 
 @pytest.fixture(scope="module")
-def seed4_jobs1(tmp_path_factory):
-    """The seed-4 run with one worker (shared by the two tests that read it: one run each test)."""
-    return run(tmp_path_factory.mktemp("thin4"), 4)
+def seed4_run(tmp_path_factory):
+    """The seed-4 run with one worker: (its folder, the f_opt entry), shared by the tests that read it
+    (one run each test)."""
+    folder = tmp_path_factory.mktemp("thin4")
+    return folder, run(folder, 4)
+
+
+@pytest.fixture
+def seed4_jobs1(seed4_run):
+    return seed4_run[1]
 
 
 def test_the_polish_restores_the_limit_in_the_thin_basin(seed4_jobs1):
@@ -127,3 +134,21 @@ def test_the_thin_basin_polish_is_reproducible_across_jobs(tmp_path, seed4_jobs1
     assert two["design"] == pytest.approx(seed4_jobs1["design"], rel=1e-9)
     assert two["simulated"] == pytest.approx(seed4_jobs1["simulated"], rel=1e-9)
     assert two["polish"]["source"] == seed4_jobs1["polish"]["source"]
+
+
+def test_a_rerun_on_a_campaign_holding_the_steps_earlier_simulations_is_the_clean_run(
+        tmp_path, seed4_run, monkeypatch):
+    """The step recomputed (another step version) on a copy of the clean run's campaign, which holds
+    every simulation that run's f_opt requested: its refits and incumbents see only the simulations
+    of this computation, so the result is the clean run's (to 1e-9)."""
+    import shutil
+
+    from workflows.steps.optimise import OptimiseStep
+
+    clean, seed4_jobs1 = seed4_run
+    shutil.copytree(clean, tmp_path / "copy")
+    monkeypatch.setattr(OptimiseStep, "version", OptimiseStep.version + "-rerun")
+    again = run(tmp_path / "copy", 4)
+    assert again["design"] == pytest.approx(seed4_jobs1["design"], rel=1e-9)
+    assert again["simulated"] == pytest.approx(seed4_jobs1["simulated"], rel=1e-9)
+    assert again["polish"]["extra_simulations"] == seed4_jobs1["polish"]["extra_simulations"]

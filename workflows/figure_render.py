@@ -2,12 +2,14 @@
 
 A report's figures cost most of its time (the DOE scatter matrix of a 14-output police campaign alone
 is 64 panels, drawn five times: layout, PNG bounding box and render, SVG bounding box and render).
-Inside :func:`deferred`, :func:`render` pickles the figure (matplotlib's own figure pickling) instead of
-drawing it and returns empty bytes; when the block ends, every pickled figure is drawn by one call of
-the given runner (the study's evaluator workers, ``StepContext.map_tasks``) and the bytes are set on the
-objects :func:`render` returned. The PNG is the same to the byte as a figure drawn in this process
-(tested); the SVG differs only in matplotlib's random ids unless ``svg.hashsalt`` is set. A figure that
-cannot be pickled is drawn here at once; a runner that fails draws the pickled figures here.
+Inside :func:`deferred`, :func:`render` keeps the laid-out figure instead of drawing it and returns
+empty bytes; when the block ends, every kept figure is drawn by one call of the given runner (the
+study's evaluator workers, ``StepContext.map_tasks``, which ship each figure to a worker by
+matplotlib's own figure pickling) and the bytes are set on the objects :func:`render` returned. The PNG
+is the same to the byte as a figure drawn in this process (tested); the SVG differs only in
+matplotlib's random ids unless ``svg.hashsalt`` is set. A runner that fails (a worker lost, a figure
+that cannot be shipped) draws the figures here. Nothing here unpickles: the pool's own transport does,
+as for every evaluation task.
 
 This module imports only matplotlib, so that a worker unpickling a task loads nothing else.
 """
@@ -15,7 +17,6 @@ This module imports only matplotlib, so that a worker unpickling a task loads no
 from __future__ import annotations
 
 import io
-import pickle
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import Any
@@ -38,9 +39,8 @@ def figure_bytes(fig: plt.Figure) -> tuple[bytes, bytes]:
     return png.getvalue(), svg.getvalue()
 
 
-def render_pickled(pickled: bytes) -> tuple[bytes, bytes]:
-    """A worker task: the pickled figure drawn to (PNG, SVG) bytes, then closed."""
-    fig = pickle.loads(pickled)
+def render_figure(fig: plt.Figure) -> tuple[bytes, bytes]:
+    """A worker task: the figure drawn to (PNG, SVG) bytes, then closed."""
     try:
         return figure_bytes(fig)
     finally:
@@ -48,10 +48,10 @@ def render_pickled(pickled: bytes) -> tuple[bytes, bytes]:
 
 
 class _Deferred:
-    """The figures pickled inside one :func:`deferred` block: (target, pickled figure)."""
+    """The figures kept inside one :func:`deferred` block: (target, figure)."""
 
     def __init__(self) -> None:
-        self.pending: list[tuple[Any, bytes]] = []
+        self.pending: list[tuple[Any, plt.Figure]] = []
 
 
 _active: list[_Deferred] = []
@@ -61,15 +61,10 @@ def render(fig: plt.Figure, make: Callable[[bytes, bytes], Any]) -> Any:
     """``make(png, svg)`` of ``fig`` (then closed): drawn now, or inside :func:`deferred` made with empty
     bytes that are set (attributes ``png`` and ``svg``) when the block ends."""
     if _active:
-        try:
-            pickled = pickle.dumps(fig)
-        except Exception:  # noqa: BLE001 (an artist matplotlib cannot pickle: draw it here)
-            pickled = None
-        if pickled is not None:
-            plt.close(fig)
-            target = make(b"", b"")
-            _active[-1].pending.append((target, pickled))
-            return target
+        plt.close(fig)   # out of pyplot's registry; the Figure and its canvas stay alive, held here
+        target = make(b"", b"")
+        _active[-1].pending.append((target, fig))
+        return target
     try:
         return make(*figure_bytes(fig))
     finally:
@@ -78,7 +73,7 @@ def render(fig: plt.Figure, make: Callable[[bytes, bytes], Any]) -> Any:
 
 @contextmanager
 def deferred(runner: Runner | None, log: Callable[[str], None] | None = None) -> Iterator[None]:
-    """Figures rendered inside the block are drawn at its end by ``runner(render_pickled, items)``
+    """Figures rendered inside the block are drawn at its end by ``runner(render_figure, figures)``
     (``None``: drawn at once, as outside the block)."""
     if runner is None:
         yield
@@ -91,13 +86,13 @@ def deferred(runner: Runner | None, log: Callable[[str], None] | None = None) ->
         _active.remove(block)
     if not block.pending:
         return
-    items = [pickled for _target, pickled in block.pending]
+    items = [fig for _target, fig in block.pending]
     try:
-        drawn = runner(render_pickled, items)
-    except Exception as exc:  # noqa: BLE001 (a worker lost: the same figures, drawn here)
+        drawn = runner(render_figure, items)
+    except Exception as exc:  # noqa: BLE001 (a worker lost, a figure not shipped: the same figures, here)
         if log is not None:
             log(f"report: figures drawn in this process ({type(exc).__name__}: {exc})")
-        drawn = [render_pickled(p) for p in items]
-    for (target, _pickled), (png, svg) in zip(block.pending, drawn, strict=True):
+        drawn = [render_figure(fig) for fig in items]
+    for (target, _fig), (png, svg) in zip(block.pending, drawn, strict=True):
         object.__setattr__(target, "png", png)
         object.__setattr__(target, "svg", svg)

@@ -56,11 +56,25 @@ def test_a_failing_runner_draws_the_figures_here():
     assert said and "worker lost" in said[0]
 
 
-def test_a_figure_that_cannot_be_pickled_is_drawn_at_once(monkeypatch):
-    def refuse(_obj):
-        raise TypeError("not picklable")
+def test_a_figure_that_cannot_be_shipped_is_drawn_here():
+    """A figure the pool cannot pickle (a lock in an artist, as a transport would meet it) fails the
+    runner; every figure of the block is then drawn in this process, with the same bytes."""
+    import pickle
+    import threading
 
-    monkeypatch.setattr(figure_render.pickle, "dumps", refuse)
-    with figure_render.deferred(lambda f, items: pytest.fail("nothing to defer")):
-        now = _matrix()
-        assert now.png.startswith(b"\x89PNG")
+    here = _matrix()
+    said = []
+
+    def shipping(function, items):   # what a process pool does: each item through pickle
+        return [function(pickle.loads(pickle.dumps(item))) for item in items]
+
+    with figure_render.deferred(shipping, said.append):
+        fine = _matrix()
+        plt = figure_render.plt
+        fig = plt.figure()
+        fig.gca().plot([0, 1], [0, 1])
+        fig.lock = threading.Lock()   # not picklable
+        odd = figure_render.render(fig, lambda png, svg: figures.Figure("odd", "odd", png, svg, ""))
+    assert fine.png == here.png
+    assert odd.png.startswith(b"\x89PNG")
+    assert said and "pickle" in said[0].lower()

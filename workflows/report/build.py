@@ -100,7 +100,7 @@ def make_report(
         from workflows.report.explorer import load_pareto_models
 
         pareto_models = load_pareto_models(results_dir, summary)
-    with deferred(runner, say):  # the figures are pickled as laid out, drawn together at the end
+    with deferred(runner, say):  # the figures are kept as laid out, drawn together at the end
         document = build_document(data, options, predictors=predictors, log=say,
                                   pareto_models=pareto_models)
     files = write_report(document, data, out_dir, formats=formats, log=say)

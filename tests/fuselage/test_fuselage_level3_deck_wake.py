@@ -15,27 +15,19 @@ import numpy as np
 import pytest
 
 from simulators.rotorcraft.aircraft import Level3Options, load_aircraft
-from simulators.rotorcraft.atmosphere import isa
 from simulators.rotorcraft.deck_cache import definition_hash
 from simulators.rotorcraft.model_selection import ModelChoice, select_models
 from simulators.rotorcraft.rotor.level1 import rotor_deck as level1_deck
 from simulators.rotorcraft.rotor.level3 import performance_deck
-from simulators.rotorcraft.units import G0_M_S2
+from tests.rotor_level3.small_deck import ALTITUDE_M, small_axes
 
 ROOT = Path(__file__).resolve().parents[2]
 MASS_KG = 2200.0
-ALTITUDE_M = level1_deck.REFERENCE_ALTITUDE_M
 COUNTS = {"cw": 1, "mu": 3, "lc": 1, "mtip": 1}
 
 
 def _small_axes(aircraft):
-    mr = aircraft.main_rotor
-    vt = mr.tip_speed_m_s
-    atm = isa(ALTITUDE_M)
-    cw = MASS_KG * G0_M_S2 / (float(atm.density_kg_m3) * mr.area_m2 * vt * vt)
-    mtip = vt / float(atm.speed_of_sound_m_s)
-    return {"cw": np.array([0.8, 1.0, 1.2]) * cw, "mu": np.linspace(0.0, 0.3, 7),
-            "lc": np.array([-0.01, 0.0, 0.01]), "mtip": np.array([0.97, 1.0]) * mtip}
+    return small_axes(aircraft, MASS_KG, np.linspace(0.0, 0.3, 7))
 
 
 def _deck(aircraft, monkeypatch):

@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 from simulators.rotorcraft.aircraft import Level3Options
-from simulators.rotorcraft.atmosphere import isa
 from simulators.rotorcraft.deck_cache import definition_hash
 from simulators.rotorcraft.model_selection import ModelChoice, select_models
 from simulators.rotorcraft.rotor.level1 import rotor_deck as level1_deck
@@ -21,24 +20,17 @@ from simulators.rotorcraft.rotor.level3.performance_deck import (
     correction_indices,
     level1_view,
 )
-from simulators.rotorcraft.units import G0_M_S2
 from tests.rotor_level3.bo105_rotor import AIRCRAFT, ROOT
+from tests.rotor_level3.small_deck import ALTITUDE_M, small_axes
 
 # elastic blade (2 chapter-3 flap modes): level 3 then differs from level 1, so the increment matters
 LEVEL3 = dataclasses.replace(AIRCRAFT, rotor_model="level3",
                              rotor_level3=Level3Options(flap_modes=2, radial_stations=10, steps_per_rev=48))
 MASS_KG = 2200.0
-ALTITUDE_M = level1_deck.REFERENCE_ALTITUDE_M   # the deck's density: nodes are physical conditions here
 
 
 def _small_axes(aircraft):
-    mr = aircraft.main_rotor
-    vt = mr.tip_speed_m_s
-    atm = isa(ALTITUDE_M)
-    cw = MASS_KG * G0_M_S2 / (float(atm.density_kg_m3) * mr.area_m2 * vt * vt)
-    mtip = vt / float(atm.speed_of_sound_m_s)
-    return {"cw": np.array([0.8, 1.0, 1.2]) * cw, "mu": np.linspace(0.1, 0.3, 9),
-            "lc": np.array([-0.01, 0.0, 0.01]), "mtip": np.array([0.97, 1.0]) * mtip}
+    return small_axes(aircraft, MASS_KG, np.linspace(0.1, 0.3, 9))
 
 
 @pytest.fixture(scope="module")

@@ -123,6 +123,24 @@ class LexicographicGoal:
         pred = {k: float(v[0]) for k, v in surfaces.predict(np.asarray(x, float)[None]).items()}
         return self.tie_sum(pred)
 
+    def predicted_restoration(self, surfaces, x: np.ndarray, x_centre: np.ndarray, centre: Mapping) -> float:
+        """The surfaces' counterpart of :meth:`restoration_merit` at ``x`` for the trust region of the
+        simulated ``centre`` (at ``x_centre``), whose ratio of simulated to predicted gain it gives:
+        at a centre within the limit the surfaces' tie-break sum; at a centre above it
+        ``RESTORATION_OFFSET`` plus the predicted excess in tolerances, the surfaces' objective
+        corrected by their error at the centre (zeroth order, Alexandrov et al. 1998). A restoration
+        step is then judged on the constraint alone (the composite-step trust regions of Conn, Gould &
+        Toint, "Trust-Region Methods", 2000, section 15.4: the normal step is measured on the
+        constraint violation), not on a tie-break sum the step is not trying to lower."""
+        sim = centre["simulated"]
+        if np.isfinite(self.merit(centre)) or self.tolerance <= 0:
+            return self.predicted_merit(surfaces, x)
+        both = surfaces.predict(np.vstack([np.asarray(x, float), np.asarray(x_centre, float)]))
+        pred = np.asarray(both[self.objective], float)
+        value = float(pred[0] - pred[1] + sim[self.objective])
+        excess = max(self._signed(value, self.sense) - self._signed(self.limit, self.sense), 0.0)
+        return RESTORATION_OFFSET + excess / self.tolerance
+
     def search(self, surfaces, box: tuple[np.ndarray, np.ndarray], centre: Mapping,
                x_centre: np.ndarray, seed_offset: int = 0) -> tuple[PolishResult, np.ndarray]:
         """The surfaces' lexicographic candidate in ``box`` from the simulated ``centre`` (global in

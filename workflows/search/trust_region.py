@@ -51,7 +51,12 @@ class TrustRegionHooks:
     ``refit()``: the surfaces refitted on every simulation; ``search(surfaces, box, seed_offset,
     centre)``: (search result, design) in ``box`` (lower, upper design vectors);
     ``predicted_merit(surfaces, x)``: the surfaces' merit at ``x``; ``verify(surfaces, x, res)``: the
-    simulated iteration of ``x``; ``to_unit``/``from_unit``: design <-> unit cube (1-D)."""
+    simulated iteration of ``x``; ``to_unit``/``from_unit``: design <-> unit cube (1-D);
+    ``predicted_centred(surfaces, x, x_centre, centre)``: where given, the surfaces' merit at ``x``
+    measured like ``merit`` at the simulated ``centre`` (used instead of ``predicted_merit`` for the
+    ratio: a centre above a limit, whose merit is its simulated excess, is compared with the
+    predicted excess: ``LexicographicGoal.predicted_restoration`` of
+    :mod:`workflows.search.lexicographic_trust`)."""
 
     merit: Callable[[Any], float]
     agree_tol: Callable[[Any], float]
@@ -64,6 +69,7 @@ class TrustRegionHooks:
     from_unit: Callable[[np.ndarray], np.ndarray]
     centre_x: Callable[[Any], np.ndarray]
     log: Callable[[str], None] = lambda message: None
+    predicted_centred: Callable[[Any, np.ndarray, np.ndarray, Any], float] | None = None
 
 
 @dataclass(frozen=True)
@@ -115,7 +121,11 @@ def trust_region(iterations: MutableSequence[dict], hooks: TrustRegionHooks, set
         box = (hooks.from_unit(np.clip(uc - radius, 0.0, 1.0)),
                hooks.from_unit(np.clip(uc + radius, 0.0, 1.0)))
         res, x = hooks.search(surfaces, box, len(iterations), c)
-        predicted_gain = hooks.predicted_merit(surfaces, xc) - hooks.predicted_merit(surfaces, x)
+        if hooks.predicted_centred is not None:
+            predicted_gain = (hooks.predicted_centred(surfaces, xc, xc, c)
+                              - hooks.predicted_centred(surfaces, x, xc, c))
+        else:
+            predicted_gain = hooks.predicted_merit(surfaces, xc) - hooks.predicted_merit(surfaces, x)
         it = hooks.verify(surfaces, x, res)
         used += 1
         actual_gain = hooks.merit(c) - hooks.merit(it)
@@ -124,8 +134,10 @@ def trust_region(iterations: MutableSequence[dict], hooks: TrustRegionHooks, set
         accepted = bool(actual_gain > 0)
         it["trust_region"] = {"radius": radius, "ratio": float(ratio) if np.isfinite(ratio) else None,
                               "accepted": accepted}
-        hooks.log(f"trust region {len(iterations)}: radius {radius:.3g}, merit {hooks.merit(it):.6g}, "
-                  f"{'accepted' if accepted else 'rejected'}, criterion {it['refinement_error_pct']:.3g} %")
+        hooks.log(f"trust region {len(iterations)}: radius {radius:.3g}, merit {hooks.merit(it):.6g} "
+                  f"(centre {hooks.merit(c):.6g}; gain predicted {predicted_gain:.4g}, simulated "
+                  f"{actual_gain:.4g}), {'accepted' if accepted else 'rejected'}, criterion "
+                  f"{it['refinement_error_pct']:.3g} %")
         if ratio < 0.25:
             radius *= 0.5
         elif ratio > 0.75 and step >= 0.9 * radius:

@@ -195,7 +195,8 @@ class OptimiseStep(Step):
         value = float(sim[o.objective])
         return -value if o.sense == "maximise" else value
 
-    def _hooks(self, ctx: StepContext, surfaces, search, merit, predicted_merit, agree_tol, bar: Progress):
+    def _hooks(self, ctx: StepContext, surfaces, search, merit, predicted_merit, agree_tol, bar: Progress,
+               predicted_centred=None):
         """The trust-region loop's hooks for this step: infill and verification through the campaign
         (each simulation counted on ``bar``), refits on every simulation of the step
         (:mod:`workflows.search.trust_region`)."""
@@ -214,6 +215,7 @@ class OptimiseStep(Step):
             from_unit=lambda u: space.from_unit(np.asarray(u, float)[None])[0],
             centre_x=lambda it: space.as_vector(it["design"]),
             log=lambda message: ctx.log(f"{self.name}: {message}"),
+            predicted_centred=predicted_centred,
         )
 
     def _settings(self, budget: int, interior: bool = False) -> TrustRegionSettings:

@@ -60,7 +60,7 @@ def lexicographic_stage(step, ctx, surfaces, iterations, optimum: int) -> dict[s
         ctx, surfaces,
         lambda s, box, offset, c: goal.search(s, box, c, space.as_vector(c["design"]), offset),
         goal.restoration_merit, goal.predicted_merit, lambda c: goal.agree_tol(c, o.refine.max_error_pct),
-        bar)
+        bar, goal.predicted_restoration)
     unit = unit_of(ctx)
     seen = [*visible_candidates(ctx, visible_steps(ctx, step.name, o.search.surrogate), goal.promise),
             *own_candidates(ctx, f"step {step.name}", goal.promise)]

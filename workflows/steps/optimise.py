@@ -74,7 +74,7 @@ class OptimiseStep(Step):
     lexicographic optimum (tie-break), verified too."""
 
     kind = "optimise"
-    version = "9"  # 9: the polish restores the limit from promising designs above it; incumbents
+    version = "10"  # 10: the restoration ratio on the predicted excess; 9: promising designs above it
     upstream = ("search.surrogate",)
     artifact_shape = {"iterations": list, "search": dict, "history": dict}
     options_schema = OptimiseSchema

@@ -22,8 +22,7 @@ from typing import Any
 import numpy as np
 
 from workflows.search.multi_start import Candidate
-from workflows.steps.optimise_starts import unit_of
-from workflows.steps.records import simulated_outputs
+from workflows.steps.optimise_starts import labelled_candidates
 
 
 class RecordingContext:
@@ -57,16 +56,7 @@ def own_candidates(ctx: RecordingContext, label: str, merit: Callable[[Mapping[s
                    ) -> list[Candidate]:
     """The successfully simulated designs recorded by ``ctx`` (each once, in order) with their
     simulated ``merit``."""
-    unit = unit_of(ctx)
-    seen: set[str] = set()
-    out = []
-    for rec in ctx.simulated:
-        if rec.key in seen or rec.status != "ok":
-            continue
-        seen.add(rec.key)
-        entry = {"design": dict(rec.design), "simulated": simulated_outputs(rec)}
-        out.append(Candidate(label, entry, float(merit(entry)), unit(entry)))
-    return out
+    return labelled_candidates(ctx, ((label, rec) for rec in ctx.simulated), merit)
 
 
 def better_incumbent(candidates: Sequence[Candidate], current: float) -> Candidate | None:

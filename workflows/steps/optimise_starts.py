@@ -39,16 +39,23 @@ def visible_candidates(ctx: StepContext, steps: Iterable[tuple[str, str]],
                        merit: Callable[[Mapping[str, Any]], float]) -> list[Candidate]:
     """Every successfully simulated design of ``steps`` (each once, the first label wins) with its
     simulated ``merit``."""
+    return labelled_candidates(ctx, ((label, rec) for name, label in steps for rec in ctx.records(step=name)),
+                               merit)
+
+
+def labelled_candidates(ctx: Any, records: Iterable[tuple[str, Any]],
+                        merit: Callable[[Mapping[str, Any]], float]) -> list[Candidate]:
+    """The successfully simulated ``(label, record)`` pairs as candidates (each design once, the first
+    label wins) with their simulated ``merit``, in the order given."""
     unit = unit_of(ctx)
     seen: set[str] = set()
     out = []
-    for name, label in steps:
-        for rec in ctx.records(step=name):
-            if rec.key in seen or rec.status != "ok":
-                continue
-            seen.add(rec.key)
-            entry = {"design": dict(rec.design), "simulated": simulated_outputs(rec)}
-            out.append(Candidate(label, entry, float(merit(entry)), unit(entry)))
+    for label, rec in records:
+        if rec.key in seen or rec.status != "ok":
+            continue
+        seen.add(rec.key)
+        entry = {"design": dict(rec.design), "simulated": simulated_outputs(rec)}
+        out.append(Candidate(label, entry, float(merit(entry)), unit(entry)))
     return out
 
 

@@ -8,7 +8,8 @@ Scheinberg & Vicente, "Introduction to Derivative-Free Optimization", SIAM 2009,
 best evaluated point of Regis & Shoemaker 2007).
 
 Only the designs this computation of the step simulated count as its own (recorded as they are
-simulated, :class:`RecordingContext`), for the incumbents and for the refits of its trust regions:
+simulated, :class:`workflows.steps.recording_context.RecordingContext`, which the pareto step uses
+too), for the incumbents and for the refits of its trust regions:
 the campaign's older requests by a step of the same name (an earlier version, an interrupted run)
 would make a resumed campaign differ from a clean one (police: a rerun after a version bump on a
 campaign that held the earlier version's fuel_opt simulations ended at 227.41 kg / 56.73 dB, the
@@ -23,34 +24,8 @@ import numpy as np
 
 from workflows.search.multi_start import Candidate
 from workflows.steps.optimise_starts import unit_of
+from workflows.steps.recording_context import RecordingContext  # noqa: F401 (optimise imports it here)
 from workflows.steps.records import simulated_outputs
-
-
-class RecordingContext:
-    """A step context that records every design simulated through it (``simulated``, in order),
-    answers ``records(step=STEP)`` of its own step ``step`` with those only (each once, in the order
-    first simulated), and delegates everything else to the context it wraps."""
-
-    def __init__(self, ctx, step: str):
-        self._ctx = ctx
-        self._step = step
-        self.simulated: list[Any] = []
-
-    def __getattr__(self, name: str):
-        return getattr(self._ctx, name)
-
-    def records(self, *, status: str | None = None, step: str | None = None) -> list[Any]:
-        if step != self._step:
-            return self._ctx.records(status=status, step=step)
-        seen: dict[str, Any] = {}
-        for rec in self.simulated:
-            seen.setdefault(rec.key, rec)
-        return [r for r in seen.values() if status is None or r.status == status]
-
-    def evaluate(self, X, **kwargs):
-        out = self._ctx.evaluate(X, **kwargs)
-        self.simulated.extend(out)
-        return out
 
 
 def own_candidates(ctx: RecordingContext, label: str, merit: Callable[[Mapping[str, Any]], float]

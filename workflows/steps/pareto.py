@@ -75,6 +75,7 @@ from workflows.steps.front_vs_optima import (
     ends_vs_optima,
 )
 from workflows.steps.pareto_options import ParetoOptions, ParetoSchema, parse_pareto_options
+from workflows.steps.recording_context import RecordingContext
 from workflows.steps.records import record_entry, simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step
 from workflows.steps.results.codec import from_entry
@@ -86,7 +87,7 @@ class ParetoStep(Step):
     """NBI front on the surfaces; selected points simulated."""
 
     kind = "pareto"
-    version = "7"  # 7: per-point trust regions on analytic gradients; refine.points
+    version = "8"  # 8: refits and screen on this computation's simulations only; 7: refine.points
     upstream = ("search.surrogate",)
     artifact_shape = {"X": (list, np.ndarray), "F": (list, np.ndarray), "predicted": dict, "anchors": dict,
                       "utopia": list, "nadir": list, "infeasible": list}
@@ -106,20 +107,21 @@ class ParetoStep(Step):
         starts = anchor_starts(ctx, o) if o.anchors_from_optima else None
 
         def compute() -> dict[str, Any]:
+            own = RecordingContext(ctx, self.name)   # refits see this computation's simulations only
             if starts is not None:
                 ctx.log(f"{self.name}: anchors start from the verified optima of {', '.join(starts)}")
             anchors_x = None if starts is None else [ctx.space.as_vector(d) for d in starts.values()]
-            result = self._solve(ctx, surfaces, anchors_x=anchors_x, points=self._round_points())
+            result = self._solve(own, surfaces, anchors_x=anchors_x, points=self._round_points())
             saved = self._front(surfaces, result)
             if o.refine is not None:
-                saved = self._refine(ctx, surfaces, result, saved)
+                saved = self._refine(own, surfaces, result, saved)
                 if o.refine.point_sweeps > 0:
-                    saved = refine_front_points(ctx, self.name, o, surfaces, saved)
+                    saved = refine_front_points(own, self.name, o, surfaces, saved)
             ctx.log(
                 f"{self.name}: {len(saved['X'])} Pareto points, {len(saved['infeasible'])} infeasible "
                 f"subproblems, {saved['dominated']} dominated"
             )
-            return saved
+            return {**saved, "own_keys": [r.key for r in own.own()]}
 
         saved, digest = ctx.cached(self, compute, extra=starts, reused="front unchanged, reused")
         X = saved["X"]
@@ -199,11 +201,14 @@ class ParetoStep(Step):
     # -------------------------------------------------------------------------------------------------
     def _screen(self, ctx: StepContext, points, by_index, saved, surfaces) -> dict[str, Any] | None:
         """Mark every point ``excluded`` (a reason, or None: kept) by :func:`screen_front` against every
-        simulated design of this step, and the front's indicators (hypervolume, GD, IGD of the kept
-        simulated points against the predicted front; :mod:`workflows.search.indicators`)."""
+        design this computation of the step simulated (``own_keys``, and the verified points; not the
+        campaign's older requests under this step's name), and the front's indicators (hypervolume,
+        GD, IGD of the kept simulated points against the predicted front;
+        :mod:`workflows.search.indicators`)."""
         o: ParetoOptions = self.options
         sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
-        recs = {r.key: r for r in ctx.records(step=self.name)}
+        campaign = {r.key: r for r in ctx.records(step=self.name)}
+        recs = {k: campaign[k] for k in saved["own_keys"] if k in campaign}   # this computation's
         recs.update({r.key: r for r in by_index.values()})
         recs = [r for r in recs.values() if r.status == "ok" and all(n in r.outputs for n in o.objectives)]
         S = np.array([[float(r.outputs[n]) for n in o.objectives] for r in recs]) * sign if recs else []

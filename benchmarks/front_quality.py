@@ -88,8 +88,10 @@ class Direct(PymooProblem):
 
 
 def nsga2_direct(name: str, dim: int, evaluations: int, pop: int = 40):
+    """NSGA-II's final front and the evaluations it ran (a generation is never cut: the budget
+    ``evaluations`` may be exceeded by up to a population)."""
     res = minimize(Direct(name, dim), NSGA2(pop_size=pop), ("n_eval", evaluations), seed=1, verbose=False)
-    return np.atleast_2d(res.F), evaluations
+    return np.atleast_2d(res.F), int(res.algorithm.evaluator.n_eval)
 
 
 class PoliceDirect(PymooProblem):
@@ -142,13 +144,15 @@ def police_row(results: Path, sims: int | None, nsga_dir: Path, jobs: int, pop: 
 
     with Context(study, nsga_dir, RunOptions(jobs=jobs, quiet=True, progress=False)) as ctx:
         problem = PoliceDirect(ctx)
-        minimize(problem, NSGA2(pop_size=pop), ("n_eval", n), seed=1, verbose=False, callback=progress)
+        res = minimize(problem, NSGA2(pop_size=pop), ("n_eval", n), seed=1, verbose=False, callback=progress)
+    ran = int(res.algorithm.evaluator.n_eval)   # whole generations: up to a population beyond ``n``
     hv_ours, hv_direct = union_hypervolumes(ours, np.array(problem.archive))
     print(f"{'police':<7} {'(a) ours: study as run':<26} {n_ours:>6d} {hv_ours:>8.4f} {'-':>8} {'-':>6}")
-    print(f"{'police':<7} {f'(b) NSGA-II direct, {n / n_ours:.2g}x':<26} {n:>6d} {hv_direct:>8.4f} {'-':>8} "
-          f"{time.perf_counter() - t:>6.0f}")
+    print(f"{'police':<7} {f'(b) NSGA-II direct, {ran / n_ours:.2g}x':<26} {ran:>6d} {hv_direct:>8.4f} "
+          f"{'-':>8} {time.perf_counter() - t:>6.0f}")
     ratio = f"{hv_ours / hv_direct:.3f}" if hv_direct > 0 else "inf (NSGA-II direct: hypervolume 0)"
-    print(f"police  ratio HV ours / NSGA-II direct with {n} simulations ({n / n_ours:.2g}x ours): {ratio}")
+    print(f"police  ratio HV ours / NSGA-II direct with {ran} simulations ({ran / n_ours:.2g}x ours, "
+          f"budget {n}): {ratio}")
 
 
 def main() -> None:

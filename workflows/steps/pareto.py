@@ -10,30 +10,30 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 
 ``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
 all, outputs: [...], nugget: 1e-5, point_sweeps: 0, exclude_above_pct: null}``: the infill loop of
-docs/search.md on the front
-(:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
-threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`); ``exclude_above_pct``:
-simulated points still above that RSM error are excluded (default: kept and flagged); ``points``:
-the subproblems of the rounds' fronts (default: the step's ``points``; with fewer, the reported front
-is solved again with the step's ``points`` on the reported round's surfaces and its ``verify`` points
-simulated: a dense front without dense clusters of data in the refits). Each round
+docs/search.md on the front (:mod:`workflows.search.front_refine`), then per-point trust regions on the
+points still above the threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`);
+``exclude_above_pct``: simulated points still above that RSM error are excluded (default: kept and
+flagged); ``points``: the subproblems of the rounds' fronts (default: the step's ``points``; with fewer,
+the reported front is solved again with the step's ``points`` on the reported round's surfaces and its
+``verify`` points simulated: a dense front without dense clusters of data in the refits). Each round
 simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every point of the
 front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated value is 0, in
 percent of the output's range over the training data) over those points and the ``outputs`` (default:
 every fitted output) exceeds ``max_error_pct``, the surfaces are refitted on their surrogate step's data
-plus every simulation of this step (Kriging ones with their trained hyper-parameters; full Kriging (KRG)
-ones with a nugget of at least ``nugget``, 0: their own: front points lie close together, and without it
-the correlation matrix can become near singular and the interpolant oscillate between them), and NBI is
-solved again, warm-started from the previous front. It stops when the simulated points are within the
-threshold in a complete round (``converged``; a last round cut to the budget left cannot converge:
-it checks fewer points), when ``budget`` simulations beyond the first round are spent, or when a
-round simulated no new design (``stalled``: the refit would repeat the last front). The reported
-front is the last one verified when converged, else the round whose simulated points have the largest
-hypervolume (``reported_round``); the surfaces it was solved on are saved with it and used by the
-``pareto_model`` step. Every point is screened (``excluded``, ``flag``:
+plus every simulation of this computation of the step (not the campaign's older requests under its name:
+:class:`workflows.steps.recording_context.RecordingContext`; Kriging ones with their trained
+hyper-parameters; full Kriging (KRG) ones with a nugget of at least ``nugget``, 0: their own: front
+points lie close together, and without it the correlation matrix can become near singular and the
+interpolant oscillate between them), and NBI is solved again, warm-started from the previous front. It
+stops when the simulated points are within the threshold in a complete round (``converged``; a last
+round cut to the budget left cannot converge: it checks fewer points), when ``budget`` simulations
+beyond the first round are spent, or when a round simulated no new design (``stalled``: the refit would
+repeat the last front). The reported front is the last one verified when converged, else the round whose
+simulated points have the largest hypervolume (``reported_round``); the surfaces it was solved on are
+saved with it and used by the ``pareto_model`` step. Every point is screened (``excluded``, ``flag``:
 :mod:`workflows.search.front_screen`); ``kept_points`` and ``indicators`` (hypervolume, GD, IGD:
-:mod:`workflows.search.indicators`) describe the kept simulated front. ``method: nsga2`` (with
-``nsga2: {population, generations, seed}``) replaces NBI by NSGA-II on the surfaces.
+:mod:`workflows.search.indicators`) describe the kept simulated front. ``method: nsga2`` (with ``nsga2:
+{population, generations, seed}``) replaces NBI by NSGA-II on the surfaces.
 
 Summary entry: the anchors, utopia and nadir; per Pareto point its trade position, design, predicted
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error

@@ -48,7 +48,7 @@ from workflows.search.verification import refinement_error_pct, rsm_errors_pct, 
 from workflows.steps.artifacts import require_fitted
 from workflows.steps.base import OptionContext, Step, StepContext
 from workflows.steps.optimise_global import GlobalOutcome, objective_merit, run_global
-from workflows.steps.optimise_incumbent import RecordingContext, better_incumbent, own_candidates
+from workflows.steps.optimise_incumbent import better_incumbent, own_candidates
 from workflows.steps.optimise_inputs import objective_loo_rms, refit_steps, steps_read
 from workflows.steps.optimise_options import OptimiseOptions, OptimiseSchema, parse_optimise_options
 from workflows.steps.optimise_polish import lexicographic_stage
@@ -60,6 +60,7 @@ from workflows.steps.optimise_report import (
 )
 from workflows.steps.optimise_research import refine_by_global_search
 from workflows.steps.optimise_starts import runs_entry, unit_of, visible_candidates, visible_steps
+from workflows.steps.recording_context import RecordingContext
 from workflows.steps.records import baseline_outputs, record_entry, simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step, simulation_keys
 from workflows.steps.results.codec import from_entry

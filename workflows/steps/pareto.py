@@ -10,30 +10,30 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 
 ``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
 all, outputs: [...], nugget: 1e-5, point_sweeps: 0, exclude_above_pct: null}``: the infill loop of
-docs/search.md on the front
-(:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
-threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`); ``exclude_above_pct``:
-simulated points still above that RSM error are excluded (default: kept and flagged); ``points``:
-the subproblems of the rounds' fronts (default: the step's ``points``; with fewer, the reported front
-is solved again with the step's ``points`` on the reported round's surfaces and its ``verify`` points
-simulated: a dense front without dense clusters of data in the refits). Each round
+docs/search.md on the front (:mod:`workflows.search.front_refine`), then per-point trust regions on the
+points still above the threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`);
+``exclude_above_pct``: simulated points still above that RSM error are excluded (default: kept and
+flagged); ``points``: the subproblems of the rounds' fronts (default: the step's ``points``; with fewer,
+the reported front is solved again with the step's ``points`` on the reported round's surfaces and its
+``verify`` points simulated: a dense front without dense clusters of data in the refits). Each round
 simulates ``per_round`` front points (evenly spread, both ends included; ``all``: every point of the
 front; default: ``verify``); while the largest RSM error (Eq. 7.3; where a simulated value is 0, in
 percent of the output's range over the training data) over those points and the ``outputs`` (default:
 every fitted output) exceeds ``max_error_pct``, the surfaces are refitted on their surrogate step's data
-plus every simulation of this step (Kriging ones with their trained hyper-parameters; full Kriging (KRG)
-ones with a nugget of at least ``nugget``, 0: their own: front points lie close together, and without it
-the correlation matrix can become near singular and the interpolant oscillate between them), and NBI is
-solved again, warm-started from the previous front. It stops when the simulated points are within the
-threshold in a complete round (``converged``; a last round cut to the budget left cannot converge:
-it checks fewer points), when ``budget`` simulations beyond the first round are spent, or when a
-round simulated no new design (``stalled``: the refit would repeat the last front). The reported
-front is the last one verified when converged, else the round whose simulated points have the largest
-hypervolume (``reported_round``); the surfaces it was solved on are saved with it and used by the
-``pareto_model`` step. Every point is screened (``excluded``, ``flag``:
+plus every simulation of this computation of the step (not the campaign's older requests under its name:
+:class:`workflows.steps.recording_context.RecordingContext`; Kriging ones with their trained
+hyper-parameters; full Kriging (KRG) ones with a nugget of at least ``nugget``, 0: their own: front
+points lie close together, and without it the correlation matrix can become near singular and the
+interpolant oscillate between them), and NBI is solved again, warm-started from the previous front. It
+stops when the simulated points are within the threshold in a complete round (``converged``; a last
+round cut to the budget left cannot converge: it checks fewer points), when ``budget`` simulations
+beyond the first round are spent, or when a round simulated no new design (``stalled``: the refit would
+repeat the last front). The reported front is the last one verified when converged, else the round whose
+simulated points have the largest hypervolume (``reported_round``); the surfaces it was solved on are
+saved with it and used by the ``pareto_model`` step. Every point is screened (``excluded``, ``flag``:
 :mod:`workflows.search.front_screen`); ``kept_points`` and ``indicators`` (hypervolume, GD, IGD:
-:mod:`workflows.search.indicators`) describe the kept simulated front. ``method: nsga2`` (with
-``nsga2: {population, generations, seed}``) replaces NBI by NSGA-II on the surfaces.
+:mod:`workflows.search.indicators`) describe the kept simulated front. ``method: nsga2`` (with ``nsga2:
+{population, generations, seed}``) replaces NBI by NSGA-II on the surfaces.
 
 Summary entry: the anchors, utopia and nadir; per Pareto point its trade position, design, predicted
 objectives (and all predicted outputs) and, if verified, the simulated outputs and the RSM error
@@ -75,6 +75,7 @@ from workflows.steps.front_vs_optima import (
     ends_vs_optima,
 )
 from workflows.steps.pareto_options import ParetoOptions, ParetoSchema, parse_pareto_options
+from workflows.steps.recording_context import RecordingContext
 from workflows.steps.records import record_entry, simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step
 from workflows.steps.results.codec import from_entry
@@ -86,7 +87,7 @@ class ParetoStep(Step):
     """NBI front on the surfaces; selected points simulated."""
 
     kind = "pareto"
-    version = "7"  # 7: per-point trust regions on analytic gradients; refine.points
+    version = "8"  # 8: refits and screen on this computation's simulations only; 7: refine.points
     upstream = ("search.surrogate",)
     artifact_shape = {"X": (list, np.ndarray), "F": (list, np.ndarray), "predicted": dict, "anchors": dict,
                       "utopia": list, "nadir": list, "infeasible": list}
@@ -106,20 +107,21 @@ class ParetoStep(Step):
         starts = anchor_starts(ctx, o) if o.anchors_from_optima else None
 
         def compute() -> dict[str, Any]:
+            own = RecordingContext(ctx, self.name)   # refits see this computation's simulations only
             if starts is not None:
                 ctx.log(f"{self.name}: anchors start from the verified optima of {', '.join(starts)}")
             anchors_x = None if starts is None else [ctx.space.as_vector(d) for d in starts.values()]
-            result = self._solve(ctx, surfaces, anchors_x=anchors_x, points=self._round_points())
+            result = self._solve(own, surfaces, anchors_x=anchors_x, points=self._round_points())
             saved = self._front(surfaces, result)
             if o.refine is not None:
-                saved = self._refine(ctx, surfaces, result, saved)
+                saved = self._refine(own, surfaces, result, saved)
                 if o.refine.point_sweeps > 0:
-                    saved = refine_front_points(ctx, self.name, o, surfaces, saved)
+                    saved = refine_front_points(own, self.name, o, surfaces, saved)
             ctx.log(
                 f"{self.name}: {len(saved['X'])} Pareto points, {len(saved['infeasible'])} infeasible "
                 f"subproblems, {saved['dominated']} dominated"
             )
-            return saved
+            return {**saved, "own_keys": [r.key for r in own.own()]}
 
         saved, digest = ctx.cached(self, compute, extra=starts, reused="front unchanged, reused")
         X = saved["X"]
@@ -199,11 +201,14 @@ class ParetoStep(Step):
     # -------------------------------------------------------------------------------------------------
     def _screen(self, ctx: StepContext, points, by_index, saved, surfaces) -> dict[str, Any] | None:
         """Mark every point ``excluded`` (a reason, or None: kept) by :func:`screen_front` against every
-        simulated design of this step, and the front's indicators (hypervolume, GD, IGD of the kept
-        simulated points against the predicted front; :mod:`workflows.search.indicators`)."""
+        design this computation of the step simulated (``own_keys``, and the verified points; not the
+        campaign's older requests under this step's name), and the front's indicators (hypervolume,
+        GD, IGD of the kept simulated points against the predicted front;
+        :mod:`workflows.search.indicators`)."""
         o: ParetoOptions = self.options
         sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
-        recs = {r.key: r for r in ctx.records(step=self.name)}
+        campaign = {r.key: r for r in ctx.records(step=self.name)}
+        recs = {k: campaign[k] for k in saved["own_keys"] if k in campaign}   # this computation's
         recs.update({r.key: r for r in by_index.values()})
         recs = [r for r in recs.values() if r.status == "ok" and all(n in r.outputs for n in o.objectives)]
         S = np.array([[float(r.outputs[n]) for n in o.objectives] for r in recs]) * sign if recs else []

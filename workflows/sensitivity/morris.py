@@ -20,17 +20,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from workflows.sensitivity.sobol import indices_by_output, salib_problem
+from workflows.sensitivity.sobol import IndexTable, indices_by_output, salib_problem
 
 
 @dataclass(frozen=True)
-class MorrisResult:
+class MorrisResult(IndexTable):
     """mu, mu*, its bootstrap confidence half-width and sigma of each output (rows, ``outputs`` order)
     for each variable (columns, ``names`` order), in output units per full range of the variable;
     ``trajectories_used`` per output (trajectories with a failed evaluation are left out)."""
 
-    names: tuple[str, ...]
-    outputs: tuple[str, ...]
     mu: np.ndarray
     mu_star: np.ndarray
     mu_star_conf: np.ndarray

@@ -24,13 +24,20 @@ Predictor = Callable[[np.ndarray], Mapping[str, np.ndarray]]
 
 
 @dataclass(frozen=True)
-class SobolResult:
+class IndexTable:
+    """Sensitivity indices as (outputs, variables) arrays: rows in ``outputs`` order, columns in the
+    variables' ``names`` order (the common part of the Sobol' and Morris results)."""
+
+    names: tuple[str, ...]
+    outputs: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class SobolResult(IndexTable):
     """Sobol' indices of each output (rows, in ``outputs`` order) for each variable (columns, in
     ``names`` order); ``*_conf`` are the half-widths of the bootstrap confidence intervals at
     ``conf_level``. ``n_base`` is N, ``n_evaluations`` = N (d + 2) predictor evaluations."""
 
-    names: tuple[str, ...]
-    outputs: tuple[str, ...]
     S1: np.ndarray
     S1_conf: np.ndarray
     ST: np.ndarray

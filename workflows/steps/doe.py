@@ -74,18 +74,6 @@ class DoeStep(Step):
         cached = sum(bool(r.extra.get("cached")) for r in records)
         by_status = {s: sum(r.status == s for r in records) for s in ("ok", "infeasible", "failed")}
         plan_hash = hashlib.sha256(np.ascontiguousarray(designs).tobytes()).hexdigest()[:16]
-        return DoeResult(
-            method=o.method,
-            criterion=o.criterion,
-            seed=o.seed,
-            samples=o.samples,
-            baseline=o.baseline,
-            requested=len(records),
-            evaluated=len(records) - cached,
-            cached=cached,
-            ok=by_status["ok"],
-            infeasible=by_status["infeasible"],
-            failed=by_status["failed"],
-            plan_hash=plan_hash,
-            keys=[r.key for r in records],
-        )
+        return DoeResult(method=o.method, criterion=o.criterion, seed=o.seed, samples=o.samples,
+                         baseline=o.baseline, requested=len(records), evaluated=len(records) - cached,
+                         cached=cached, plan_hash=plan_hash, keys=[r.key for r in records], **by_status)

@@ -38,14 +38,8 @@ class SearchSettings:
     sqp_tol: float = 1e-4
 
     def sae(self, seed_offset: int = 0) -> SAE:
-        return SAE(
-            pop_size=self.population,
-            mu=self.mu,
-            sigma0=self.sigma0,
-            tol=self.tol,
-            restarts=self.restarts,
-            seed=self.seed + seed_offset,
-        )
+        return SAE(pop_size=self.population, mu=self.mu, sigma0=self.sigma0, tol=self.tol,
+                   restarts=self.restarts, seed=self.seed + seed_offset)
 
 
 _FORM = "'OUTPUT <= VALUE' or 'OUTPUT >= VALUE'"

@@ -32,7 +32,9 @@ from simulators.errors import InputError
 from simulators.rotorcraft.units import RPM_TO_RAD_S
 
 DIRECTIONS = ("flap", "lag")
-_STATION_COLUMNS = ("r_over_R", "mass_kg_per_m", "ei_flap_N_m2", "ei_lag_N_m2")
+#: the blade file's station columns and the :class:`BladeStructure` fields they fill (r/R becomes r in m)
+_STATION_FIELDS = {"r_over_R": "station_r_m", "mass_kg_per_m": "mass_kg_per_m",
+                   "ei_flap_N_m2": "ei_flap_N_m2", "ei_lag_N_m2": "ei_lag_N_m2"}
 
 
 @dataclass(frozen=True)
@@ -148,26 +150,15 @@ def parse_blade(
             for d, h in (("flap", section.flap), ("lag", section.lag))}
     stations = section.stations
     arrays = {}
-    for name in _STATION_COLUMNS:
-        values = np.array(getattr(stations, name), dtype=float)
-        values = values * radius if name == "r_over_R" else values
+    for column, field in _STATION_FIELDS.items():
+        values = np.array(getattr(stations, column), dtype=float)
+        values = values * radius if column == "r_over_R" else values
         values.setflags(write=False)
-        arrays[name] = values
+        arrays[field] = values
     name = section.name or document.get("name") or (path.stem if path else "blade")
     description = section.description or section.source or ""
-    return BladeStructure(
-        name=str(name),
-        source_file=path,
-        radius_m=radius,
-        rotor_speed_rad_s=speed,
-        flap=hubs["flap"],
-        lag=hubs["lag"],
-        station_r_m=arrays["r_over_R"],
-        mass_kg_per_m=arrays["mass_kg_per_m"],
-        ei_flap_N_m2=arrays["ei_flap_N_m2"],
-        ei_lag_N_m2=arrays["ei_lag_N_m2"],
-        description=str(description),
-    )
+    return BladeStructure(name=str(name), source_file=path, radius_m=radius, rotor_speed_rad_s=speed,
+                          flap=hubs["flap"], lag=hubs["lag"], description=str(description), **arrays)
 
 
 def load_blade(path: str | Path) -> BladeStructure:

@@ -127,25 +127,17 @@ def lagrange_matrices(blade: BladeStructure, direction: str, n_assumed: int = 12
     centrifugal = (dphi * (w * centrifugal_tension_per_omega2(blade, r))) @ dphi.T
     if direction == "lag":
         centrifugal = centrifugal - mass
-    matrices = {}
-    for name, value in (
-        ("mass", mass),
-        ("elastic", elastic),
-        ("hub_spring", hub_spring),
-        ("centrifugal", centrifugal),
-    ):
-        value = 0.5 * (value + value.T)
-        value.setflags(write=False)
-        matrices[name] = value
-    return LagrangeMatrices(
-        direction=direction,
-        root_radius_m=r0,
-        basis=basis,
-        mass=matrices["mass"],
-        elastic=matrices["elastic"],
-        hub_spring=matrices["hub_spring"],
-        centrifugal_per_omega2=matrices["centrifugal"],
-    )
+    return LagrangeMatrices(direction=direction, root_radius_m=r0, basis=basis, mass=_symmetric(mass),
+                            elastic=_symmetric(elastic), hub_spring=_symmetric(hub_spring),
+                            centrifugal_per_omega2=_symmetric(centrifugal))
+
+
+def _symmetric(value: np.ndarray) -> np.ndarray:
+    """The symmetric part of a quadrature-assembled matrix (rounding makes it slightly asymmetric),
+    read-only."""
+    value = 0.5 * (value + value.T)
+    value.setflags(write=False)
+    return value
 
 
 def default_assumed_modes(n_modes: int) -> int:

@@ -14,12 +14,8 @@ from pathlib import Path
 
 from simulators.errors import InputError
 from simulators.rotorcraft.aircraft import Aircraft
-from simulators.rotorcraft.fuselage.config import (
-    SECTION,
-    WAKES,
-    check_hub_and_disc,
-    load_fuselage_interference,
-)
+from simulators.rotorcraft.fuselage.config import SECTION, check_hub_and_disc, load_fuselage_interference
+from simulators.rotorcraft.schema.fuselage import WAKES
 
 ROTOR_MODELS = ("level1", "level3")
 

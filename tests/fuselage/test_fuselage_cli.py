@@ -2,6 +2,7 @@
 (one line naming the file and key, exit 2)."""
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -16,7 +17,7 @@ main_rotor: {{radius_m: 1.014, shaft_tilt_deg: 2.5}}
 fuselage_geometry:
   body: robin
   panels_along: 24
-  panels_around: 20
+  panels_around: {around}
   hub_position_m: {hub}
 {extra}"""
 
@@ -26,9 +27,9 @@ def study(*args):
                           text=True, timeout=300)
 
 
-def small_file(tmp_path, name="small.yaml", enabled="true", hub="[0.7, 0.0, 0.32]", extra=""):
+def small_file(tmp_path, name="small.yaml", enabled="true", hub="[0.7, 0.0, 0.32]", extra="", around=20):
     path = tmp_path / name
-    path.write_text(SMALL.format(enabled=enabled, hub=hub, extra=extra))
+    path.write_text(SMALL.format(enabled=enabled, hub=hub, extra=extra, around=around))
     return path
 
 
@@ -67,17 +68,23 @@ def test_explicit_option_and_text_output(tmp_path):
     assert "explicit solution" in run.stdout and "x/R = +0.00" in run.stdout
 
 
-@pytest.mark.parametrize(("hub", "extra", "key"), [
-    ("[0.7, 0.0, 0.0]", "", "fuselage_geometry.hub_position_m: expected a rotor hub outside"),
-    ("[0.7, 0.4, 0.0]", "", "fuselage_geometry.hub_position_m: expected a rotor disc clear"),
-    ("[0.7, 0.0]", "", "fuselage_geometry.hub_position_m: expected a list of 3 numbers"),
-    ("[0.7, 0.0, 0.32]", "  solution: implicit\n", "fuselage_geometry.solution"),
-    ("[0.7, 0.0, 0.32]", "  colour: red\n", "fuselage_geometry.colour: expected a known key"),
-    ("[0.7, 0.0, 0.32]", "  panels_around: 2\n", "fuselage_geometry.panels_around"),
-    ("[0.7, 0.0, 0.32]", "  panels_around: 300\n", "fuselage_geometry.panels_along: expected at most 6000"),
+@pytest.mark.parametrize(("hub", "extra", "around", "key"), [
+    ("[0.7, 0.0, 0.0]", "", 20, "fuselage_geometry.hub_position_m: expected a rotor hub outside"),
+    ("[0.7, 0.4, 0.0]", "", 20, "fuselage_geometry.hub_position_m: expected a rotor disc clear"),
+    ("[0.7, 0.0]", "", 20, "fuselage_geometry.hub_position_m: expected a list of 3 numbers"),
+    ("[0.7, 0.0, 0.32]", "  solution: implicit\n", 20, "fuselage_geometry.solution"),
+    ("[0.7, 0.0, 0.32]", "  colour: red\n", 20, "fuselage_geometry.colour: expected a known key"),
+    ("[0.7, 0.0, 0.32]", "", 2, "fuselage_geometry.panels_around"),
+    ("[0.7, 0.0, 0.32]", "", 20.5, "fuselage_geometry.panels_around"),
+    ("[0.7, 0.0, 0.32]", "", "true", "fuselage_geometry.panels_around"),
+    ("[0.7, 0.0, 0.32]", "", 300, "fuselage_geometry.panels_along: expected at most 6000"),
+    ("[0.7, 0.0, 0.32]", "  length_m: .nan\n", 20, "fuselage_geometry.length_m"),
+    ("[0.7, 0.0, 0.32]", "  rotor_wake: sometimes\n", 20, "fuselage_geometry.rotor_wake"),
+    ("[0.7, 0.0, 0.32]", "  panels_around: 30\n", 20, "duplicate key 'panels_around'"),
+    ("[0.7, 0.0, 0.32]", "  body: mesh_file\n", 20, "duplicate key 'body'"),
 ])
-def test_bad_geometry_is_one_line_exit_2(tmp_path, hub, extra, key):
-    path = small_file(tmp_path, hub=hub, extra=extra)
+def test_bad_geometry_is_one_line_exit_2(tmp_path, hub, extra, around, key):
+    path = small_file(tmp_path, hub=hub, extra=extra, around=around)
     run = study("fuselage", path, "--airspeed-kt", 50, "--incidence-deg", 0)
     assert run.returncode == 2
     assert run.stderr.count("\n") == 1 and str(path) in run.stderr and key in run.stderr
@@ -140,3 +147,36 @@ def test_rotor_interference_switch(tmp_path):
     bare.write_text("name: no geometry\n")
     with pytest.raises(InputError, match="bare.yaml: fuselage_geometry"):
         rotor_interference(bare, enabled=True)
+
+
+@pytest.mark.parametrize(("section", "key"), [
+    ("body: revolution, stations_m: [0.0, 1.0], radius_m: [0.0, 0.0]", "fuselage_geometry.stations_m"),
+    ("body: revolution, stations_m: [0.0, 1.0, 0.5], radius_m: [0.0, 0.1, 0.0]",
+     "fuselage_geometry.stations_m"),
+    ("body: revolution, stations_m: [0.0, 1.0, 2.0], radius_m: [0.0, -0.1, 0.0]",
+     "fuselage_geometry.radius_m"),
+    ("body: revolution, stations_m: [0.0, 1.0, 2.0], radius_m: [0.0, x, 0.0]", "fuselage_geometry.radius_m"),
+    ("body: mesh_file", "fuselage_geometry.mesh_file"),
+    ("body: robin, rotor_radius_m: 0.0", "fuselage_geometry.rotor_radius_m"),
+    ("body: robin, shaft_tilt_deg: 45", "fuselage_geometry.shaft_tilt_deg"),
+    ("body: robin, pylon: 1", "fuselage_geometry.pylon"),
+])
+def test_schema_names_the_bad_key(tmp_path, section, key):
+    """The ``fuselage_geometry`` section is validated by its schema (FuselageGeometrySpec): the message
+    names the file, the key and what was expected."""
+    from simulators.errors import InputError
+    from simulators.rotorcraft.fuselage.config import load_fuselage_interference
+
+    path = tmp_path / "body.yaml"
+    path.write_text("main_rotor: {radius_m: 1.0}\nfuselage_geometry: {" + section
+                    + ", hub_position_m: [1.0, 0.0, 0.6]}\n")
+    with pytest.raises(InputError, match=rf"body.yaml(:\d+)?: {key}(\[\d\])?: expected"):
+        load_fuselage_interference(path)
+
+
+def test_disc_radius_and_tilt_default_to_the_main_rotor(tmp_path):
+    from simulators.rotorcraft.fuselage.config import load_fuselage_interference
+
+    geometry = load_fuselage_interference(small_file(tmp_path)).geometry
+    assert geometry.rotor_radius_m == 1.014 and geometry.shaft_tilt_rad == pytest.approx(math.radians(2.5))
+    assert geometry.rotor_wake == "off" and geometry.solution == "exact" and geometry.pylon is True

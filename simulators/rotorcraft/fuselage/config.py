@@ -31,8 +31,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from simulators.data_file import YamlDocument, load_yaml_mapping, validate, yaml12_numbers
 from simulators.errors import InputError
 from simulators.rotorcraft.fuselage.field import FuselageFlow, inside_body
 from simulators.rotorcraft.fuselage.mesh import PanelMesh, check_mesh
@@ -40,13 +40,10 @@ from simulators.rotorcraft.fuselage.mesh_csv import read_panel_csv
 from simulators.rotorcraft.fuselage.robin import ROBIN_LENGTH, robin_mesh
 from simulators.rotorcraft.fuselage.shapes import body_of_revolution
 from simulators.rotorcraft.fuselage.wake_fixed_point import MAX_PASSES, TOLERANCE
+from simulators.rotorcraft.schema.fuselage import FuselageGeometrySpec
 
 SECTION = "fuselage_geometry"
-BODIES = ("robin", "revolution", "mesh_file")
 MAX_PANELS = 6000  # the N x N tangency matrix and its point-source part: about 0.3 GB each at this size
-KEYS = {"body", "length_m", "pylon", "panels_along", "panels_around", "stations_m", "radius_m", "mesh_file",
-        "hub_position_m", "rotor_radius_m", "shaft_tilt_deg", "solution", "rotor_wake"}
-WAKES = ("off", "momentum", "disc")  # the rotor wake on the body: off, or its development (wake.py)
 
 # the panel code's field evaluation, part of the deck keys (decks built with another are rebuilt)
 FIELD_MODEL = "grid-matrix-1"  # the rotor grid's field: exact / quadrupole influence matrix (level1.py)
@@ -107,14 +104,8 @@ class FuselageInterference:
 
 def load_fuselage_interference(path: str | Path) -> FuselageInterference:
     """Read the fuselage-interference keys of an aircraft file."""
-    file = Path(path)
-    try:
-        raw = yaml.safe_load(file.read_text())
-    except FileNotFoundError:
-        raise InputError(file, "", "an existing aircraft file") from None
-    except (OSError, yaml.YAMLError) as error:
-        raise InputError(file, "", "a readable YAML file", got=str(error).splitlines()[0]) from None
-    return parse_fuselage_interference(file, raw if isinstance(raw, Mapping) else {})
+    document = load_yaml_mapping(path, "aircraft file")
+    return parse_fuselage_interference(document.file, document.data, document=document)
 
 
 def rotor_interference(path: str | Path, enabled: bool | None = None) -> FuselageFlow | None:
@@ -130,9 +121,10 @@ def rotor_interference(path: str | Path, enabled: bool | None = None) -> Fuselag
     return config.geometry.flow()
 
 
-def parse_fuselage_interference(file: Path, raw: Mapping[str, Any], *, check_body: bool = True
-                                ) -> FuselageInterference:
-    """Validate the raw aircraft-file mapping's ``fuselage_interference`` and ``fuselage_geometry``."""
+def parse_fuselage_interference(file: Path, raw: Mapping[str, Any], *, check_body: bool = True,
+                                document: YamlDocument | None = None) -> FuselageInterference:
+    """Validate the raw aircraft-file mapping's ``fuselage_interference`` and ``fuselage_geometry``
+    (the schema :class:`~simulators.rotorcraft.schema.fuselage.FuselageGeometrySpec`)."""
     enabled = raw.get("fuselage_interference", False)
     if not isinstance(enabled, bool):
         raise InputError(file, "fuselage_interference", "true or false", got=enabled)
@@ -141,90 +133,26 @@ def parse_fuselage_interference(file: Path, raw: Mapping[str, Any], *, check_bod
         if enabled:
             raise InputError(file, SECTION, "a fuselage_geometry section (fuselage_interference is true)")
         return FuselageInterference(False, None)
-    geometry = _parse_geometry(file, section, raw.get("main_rotor") or {})
+    if not isinstance(section, Mapping):
+        raise InputError(file, SECTION, "a mapping of keys to values", got=section)
+    # the disc's radius and tilt default to the main rotor's, validated as the section's own keys
+    rotor = raw.get("main_rotor") if isinstance(raw.get("main_rotor"), Mapping) else {}
+    defaults = {"rotor_radius_m": rotor.get("radius_m"), "shaft_tilt_deg": rotor.get("shaft_tilt_deg", 0.0)}
+    data = {**{k: v for k, v in defaults.items() if v is not None}, **section}
+    spec = validate(FuselageGeometrySpec, yaml12_numbers(data), file, key=SECTION, document=document)
+    if spec.rotor_radius_m is None:
+        raise InputError(file, f"{SECTION}.rotor_radius_m", "a rotor radius in m (or main_rotor.radius_m)")
+    geometry = FuselageGeometry(
+        source_file=Path(file).resolve(), body=spec.body, length_m=spec.length_m, pylon=spec.pylon,
+        panels_along=spec.panels_along, panels_around=spec.panels_around,
+        stations_m=tuple(spec.stations_m or ()) if spec.body == "revolution" else (),
+        radius_m=tuple(spec.radius_m or ()) if spec.body == "revolution" else (),
+        mesh_file=(Path(file).parent / spec.mesh_file).resolve() if spec.body == "mesh_file" else None,
+        hub_position_m=tuple(spec.hub_position_m), rotor_radius_m=spec.rotor_radius_m,
+        shaft_tilt_rad=math.radians(spec.shaft_tilt_deg), solution=spec.solution, rotor_wake=spec.rotor_wake)
     if check_body:
         check_hub_and_disc(geometry)
     return FuselageInterference(enabled, geometry)
-
-
-def _get(file: Path, section: Mapping, name: str, kind: str, default: Any = None, lo: float | None = None,
-         hi: float | None = None) -> Any:
-    key = f"{SECTION}.{name}"
-    value = section.get(name, default)
-    if value is None:
-        raise InputError(file, key, f"a value ({kind})")
-    if kind == "bool":
-        if not isinstance(value, bool):
-            raise InputError(file, key, "true or false", got=value)
-        return value
-    if kind == "int":
-        if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
-            raise InputError(file, key, f"an integer from {lo} to {hi}", got=value)
-        return value
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise InputError(file, key, "a number", got=value)
-    if (lo is not None and value < lo) or (hi is not None and value > hi):
-        raise InputError(file, key, f"a number from {lo} to {hi}", got=value)
-    return float(value)
-
-
-def _vector(file: Path, section: Mapping, name: str, length: int | None = None) -> tuple[float, ...]:
-    key = f"{SECTION}.{name}"
-    value = section.get(name)
-    ok = isinstance(value, list) and all(isinstance(v, int | float) and not isinstance(v, bool)
-                                         and math.isfinite(v) for v in value)
-    if not ok or (length is not None and len(value) != length):
-        raise InputError(file, key, f"a list of {length or 'several'} numbers", got=value)
-    return tuple(float(v) for v in value)
-
-
-def _parse_geometry(file: Path, section: Any, rotor: Mapping) -> FuselageGeometry:
-    if not isinstance(section, Mapping):
-        raise InputError(file, SECTION, "a mapping of keys to values", got=section)
-    unknown = sorted(set(section) - KEYS)
-    if unknown:
-        allowed = ", ".join(sorted(KEYS))
-        raise InputError(file, f"{SECTION}.{unknown[0]}", f"a known key (allowed: {allowed})", got=unknown[0])
-    body = section.get("body")
-    if body not in BODIES:
-        raise InputError(file, f"{SECTION}.body", " | ".join(BODIES), got=body)
-    solution = section.get("solution", "exact")
-    if solution not in ("exact", "explicit"):
-        raise InputError(file, f"{SECTION}.solution", "exact | explicit", got=solution)
-    wake = section.get("rotor_wake", "off")
-    wake = {False: "off"}.get(wake, wake) if isinstance(wake, bool) else wake   # YAML reads off as false
-    if wake not in WAKES:
-        raise InputError(file, f"{SECTION}.rotor_wake", " | ".join(WAKES), got=wake)
-    stations, radius, mesh_file = (), (), None
-    if body == "revolution":
-        stations, radius = _vector(file, section, "stations_m"), _vector(file, section, "radius_m")
-        if len(radius) != len(stations) or len(stations) < 3 or np.any(np.diff(stations) <= 0.0):
-            raise InputError(file, f"{SECTION}.stations_m", "increasing stations, one radius each (>= 3)",
-                             got=len(stations))
-        if radius[0] != 0.0 or radius[-1] != 0.0 or min(radius[1:-1]) <= 0.0:
-            raise InputError(file, f"{SECTION}.radius_m", "zero at both ends and positive between",
-                             got=list(radius))
-    if body == "mesh_file":
-        text = section.get("mesh_file")
-        if not isinstance(text, str):
-            raise InputError(file, f"{SECTION}.mesh_file", "a CSV file name", got=text)
-        mesh_file = (file.parent / text).resolve()
-    rotor_radius = section.get("rotor_radius_m", rotor.get("radius_m"))
-    tilt = section.get("shaft_tilt_deg", rotor.get("shaft_tilt_deg", 0.0))
-    return FuselageGeometry(
-        source_file=file.resolve(), body=body,
-        length_m=_get(file, section, "length_m", "number", ROBIN_LENGTH, 1e-3, 100.0),
-        pylon=_get(file, section, "pylon", "bool", True),
-        panels_along=_get(file, section, "panels_along", "int", 50, 4, 400),
-        panels_around=_get(file, section, "panels_around", "int", 40, 4, 400),
-        stations_m=stations, radius_m=radius, mesh_file=mesh_file,
-        hub_position_m=_vector(file, section, "hub_position_m", 3),
-        rotor_radius_m=_get(file, {"rotor_radius_m": rotor_radius}, "rotor_radius_m", "number", None,
-                            1e-3, 50.0),
-        shaft_tilt_rad=math.radians(_get(file, {"shaft_tilt_deg": tilt}, "shaft_tilt_deg", "number", 0.0,
-                                         -30.0, 30.0)),
-        solution=solution, rotor_wake=wake,
-    )
 
 
 @functools.lru_cache(maxsize=8)

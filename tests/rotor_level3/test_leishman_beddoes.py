@@ -9,7 +9,11 @@ from scipy.integrate import quad
 from scipy.special import hankel2
 
 from simulators.errors import InputError
-from simulators.rotorcraft.rotor.level3.aerofoil_constants import load_lb_constants, parse_lb_constants
+from simulators.rotorcraft.rotor.level3.aerofoil_constants import (
+    AEROFOIL_DIR,
+    load_lb_constants,
+    parse_lb_constants,
+)
 from simulators.rotorcraft.rotor.level3.lb_attached import attached_initial_state, attached_step
 from simulators.rotorcraft.rotor.level3.lb_stall import (
     lb_initial_state,
@@ -220,3 +224,27 @@ def test_missing_constant_is_an_input_error():
                             "chord_force_recovery": 0.95, "dynamic_stall": {"Tp": 1.7}}, "x.yaml")
     with pytest.raises(InputError, match="expected an aerofoil constants file"):
         load_lb_constants("no_such_aerofoil")
+
+
+@pytest.mark.parametrize(("change", "key"), [
+    (("dynamic_stall", "Tf", -3.0), "dynamic_stall.Tf"),
+    (("reference_mach", None, 1.2), "reference_mach"),
+    (("moment", "m", True), "moment.m"),
+    (("indicial", "A3", 0.1), "indicial.A3"),
+    (("stall_angle_deg", None, 15.0), "stall_angle_deg"),
+])
+def test_aerofoil_file_is_validated_by_its_schema(tmp_path, change, key):
+    """Every key of an aerofoil file is checked by the schema (schema/aerofoil.py): a bad value, a wrong
+    type or an unknown key names the file and the key (the YAML line when known)."""
+    import yaml
+
+    doc = yaml.safe_load((AEROFOIL_DIR / "naca0012.yaml").read_text())
+    section, name, value = change
+    if name is None:
+        doc[section] = value
+    else:
+        doc[section][name] = value
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(InputError, match=rf"bad.yaml(:\d+)?: {key}: expected"):
+        load_lb_constants(path)

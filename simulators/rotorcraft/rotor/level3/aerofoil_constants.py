@@ -1,15 +1,17 @@
 """Leishman-Beddoes aerofoil constants (Leishman & Beddoes 1989, Table 1) read from a YAML data file
-(``studies/aerofoils/*.yaml``); bad or missing keys raise :class:`simulators.errors.InputError`."""
+(``studies/aerofoils/*.yaml``, the schema :mod:`simulators.rotorcraft.schema.aerofoil`); bad or missing
+keys raise :class:`simulators.errors.InputError`."""
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from math import isfinite, radians
 from pathlib import Path
 
-import yaml
-
+from simulators.data_file import YamlDocument, load_yaml_mapping, validate
 from simulators.errors import InputError
+from simulators.rotorcraft.schema.aerofoil import AerofoilFile
 
 AEROFOIL_DIR = Path(__file__).resolve().parents[4] / "studies" / "aerofoils"
 
@@ -48,41 +50,22 @@ class LBConstants:
         return replace(self, a1=a1, a2=a2, b1=b1, b2=b2)
 
 
-def _number(doc: dict, file, key: str, positive: bool = False) -> float:
-    node = doc
-    for part in key.split("."):
-        if not isinstance(node, dict) or part not in node:
-            raise InputError(file, key, "a number")
-        node = node[part]
-    if isinstance(node, bool) or not isinstance(node, int | float) or not isfinite(float(node)):
-        raise InputError(file, key, "a finite number", got=node)
-    if positive and node <= 0:
-        raise InputError(file, key, "a positive number", got=node)
-    return float(node)
-
-
-def parse_lb_constants(doc, file: str | Path = "<aerofoil>") -> LBConstants:
-    """Validated constants from a parsed aerofoil document (layout of ``studies/aerofoils/naca0012.yaml``)."""
-    if not isinstance(doc, dict):
+def parse_lb_constants(doc, file: str | Path = "<aerofoil>",
+                       document: YamlDocument | None = None) -> LBConstants:
+    """Validated constants (the schema :class:`~simulators.rotorcraft.schema.aerofoil.AerofoilFile`) from a
+    parsed aerofoil document (layout of ``studies/aerofoils/naca0012.yaml``), SI and radians inside."""
+    if not isinstance(doc, Mapping):
         raise InputError(file, "", "a mapping of Leishman-Beddoes constants", got=type(doc).__name__)
-    n = lambda key, positive=False: _number(doc, file, key, positive)  # noqa: E731
-    mach = n("reference_mach", True)
-    if mach >= 1:
-        raise InputError(file, "reference_mach", "a subsonic Mach number", got=mach)
+    raw = validate(AerofoilFile, doc, file, document=document)
+    ind, sep, mom, ds = raw.indicial, raw.separation, raw.moment, raw.dynamic_stall
     return LBConstants(
-        name=str(doc.get("name", Path(str(file)).stem)),
-        reference_mach=mach,
-        lift_slope_per_rad=n("lift_slope_per_deg", True) * 180.0 / 3.141592653589793,
-        zero_lift_alpha_rad=radians(n("zero_lift_alpha_deg")),
-        cm0=n("cm0"),
-        a1=n("indicial.A1", True), a2=n("indicial.A2", True),
-        b1=n("indicial.b1", True), b2=n("indicial.b2", True),
-        alpha1_rad=radians(n("separation.alpha1_deg", True)),
-        s1_rad=radians(n("separation.S1_deg", True)), s2_rad=radians(n("separation.S2_deg", True)),
-        k0=n("moment.K0"), k1=n("moment.K1"), k2=n("moment.K2"), m=n("moment.m", True),
-        eta=n("chord_force_recovery", True),
-        cn1=n("dynamic_stall.CN1", True), tp=n("dynamic_stall.Tp", True), tf=n("dynamic_stall.Tf", True),
-        tv=n("dynamic_stall.Tv", True), tvl=n("dynamic_stall.Tvl", True),
+        name=str(raw.name or Path(str(file)).stem), reference_mach=raw.reference_mach,
+        lift_slope_per_rad=raw.lift_slope_per_deg * 180.0 / math.pi,
+        zero_lift_alpha_rad=math.radians(raw.zero_lift_alpha_deg), cm0=raw.cm0,
+        a1=ind.A1, a2=ind.A2, b1=ind.b1, b2=ind.b2, alpha1_rad=math.radians(sep.alpha1_deg),
+        s1_rad=math.radians(sep.S1_deg), s2_rad=math.radians(sep.S2_deg),
+        k0=mom.K0, k1=mom.K1, k2=mom.K2, m=mom.m, eta=raw.chord_force_recovery,
+        cn1=ds.CN1, tp=ds.Tp, tf=ds.Tf, tv=ds.Tv, tvl=ds.Tvl,
     )
 
 
@@ -93,8 +76,5 @@ def load_lb_constants(name_or_path: str | Path) -> LBConstants:
         path = AEROFOIL_DIR / f"{name_or_path}.yaml"
     if not path.is_file():
         raise InputError(path, "", "an aerofoil constants file (studies/aerofoils/*.yaml)", got="missing")
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise InputError(path, "", "valid YAML", got=str(exc).splitlines()[0]) from None
-    return parse_lb_constants(doc, path)
+    document = load_yaml_mapping(path, "aerofoil constants file")
+    return parse_lb_constants(document.data, path, document)

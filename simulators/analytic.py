@@ -45,10 +45,18 @@ import numpy as np
 
 from simulators.adapter import Adapter, Evaluation, Port
 from simulators.errors import InputError
+from simulators.schema_types import Number, Schema
 
 _N_DEFAULT = 14
 _PROBLEMS = ("branin", "sphere", "rosenbrock", "rastrigin", "zdt1", "bisphere", "branin_partial")
 _CONFIG_KEYS = {"problem", "dimension", "work_s", "numpy_work", "data"}
+
+
+class AnalyticDataFile(Schema):
+    """The data file of an analytic problem: f -> scale f + offset (an uncertain-parameter test bed)."""
+
+    offset: Number = 0.0
+    scale: Number = 1.0
 
 
 def _branin(x1: float, x2: float) -> float:
@@ -127,19 +135,13 @@ class AnalyticAdapter(Adapter):
 
     # -- data-file parameters (uncertainty studies; simulators.data_parameters) ------------------------
     def _data(self) -> dict:
-        import yaml
+        """The ``data`` file's ``offset`` and ``scale`` (schema :class:`AnalyticDataFile`)."""
+        from simulators.data_file import load_yaml_mapping, validate
 
         if "data" not in self.config:
             return {}
-        path = self.base_dir / str(self.config["data"])
-        try:
-            raw = yaml.safe_load(path.read_text()) or {}
-        except (OSError, yaml.YAMLError) as error:
-            raise InputError(self.source, "adapter.config.data", "a readable YAML file",
-                             got=str(error)) from None
-        if not isinstance(raw, dict) or set(raw) - {"offset", "scale"}:
-            raise InputError(path, "", "a mapping of offset and scale", got=raw)
-        return {"offset": 0.0, "scale": 1.0, **raw}
+        document = load_yaml_mapping(self.base_dir / str(self.config["data"]), "analytic data file")
+        return validate(AnalyticDataFile, document.data, document.file, document=document).model_dump()
 
     def parameters(self) -> dict[str, Port]:
         from simulators.data_parameters import parameter_ports

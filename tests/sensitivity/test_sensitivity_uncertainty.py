@@ -117,3 +117,16 @@ def test_bad_uncertain_parameters_exit_2_naming_file_and_key(tmp_path, capsys, s
     assert main(["validate", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and path.name in err[0] and key in err[0]
+
+
+@pytest.mark.parametrize(("text", "key"), [("offset: abc\nscale: 1.0\n", "offset"),
+                                           ("offset: 0.0\nscale: .nan\n", "scale"),
+                                           ("offset: 0.0\ndrag: 1.0\n", "drag"),
+                                           ("- 1\n- 2\n", "")])  # "": the file's top level
+def test_bad_data_file_is_one_line_naming_the_key(tmp_path, capsys, text, key):
+    """The analytic problem's data file is validated by its schema (AnalyticDataFile)."""
+    path = write(tmp_path, "shift: {parameter: 'data:offset', distribution: uniform, lower: 0, upper: 10}")
+    (tmp_path / "model.yaml").write_text(text, encoding="utf-8")
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "model.yaml" in err and f"{key}: expected" in err

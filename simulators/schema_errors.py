@@ -179,6 +179,13 @@ def input_error(error: ValidationError, model: type[BaseModel], file: str | Path
     kind = first["type"]
     ctx = first.get("ctx") or {}
     got = first.get("input", _MISSING)
+    if first["loc"] and first["loc"][-1] == "[key]":
+        # a mapping key of the wrong type: pydantic's location holds the key coerced (False -> 0)
+        loc = loc[:-1] + (str(got),)
+        expected = "a text key (quote yes, no, on, off, null: YAML reads them as booleans or null)" \
+            if kind == "string_type" else _TYPE_TEXT.get(kind, first["msg"].removeprefix("Input should be "))
+        line = document.line(_document_loc(prefix, loc[:-1])) if document is not None else None
+        return InputError(file, key_path(prefix, loc), expected, got=got, line=line)
     if kind == "input":
         loc = loc + tuple(part for part in str(ctx.get("key", "")).split(".") if part)
         expected = str(ctx.get("expected", first["msg"]))

@@ -265,7 +265,7 @@ def _assemble(file: Path, document: Any, raw: StudyFile, adapter: Adapter | None
     if adapter is not None:
         from workflows.sensitivity.uncertain import parse_uncertain  # the uncertain: section (issue 17)
 
-        uncertain = parse_uncertain(document.data.get("uncertain"), file, adapter)
+        uncertain = parse_uncertain(raw.uncertain, file, adapter)
     return Study(name=raw.name, description=raw.description or "", file=file,
                  adapter=AdapterSpec(raw.adapter.name, dict(raw.adapter.config or {})), variables=variables,
                  fixed=fixed, outputs=outputs, pipeline=pipeline, checked=adapter, uncertain=uncertain)

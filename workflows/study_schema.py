@@ -17,6 +17,7 @@ from typing import Annotated, Any, Literal
 from pydantic import ConfigDict, Field, field_validator, model_validator
 
 from simulators.schema_types import Flag, NonEmptyText, Number, Schema, Text, input_error, integer
+from workflows.sensitivity.uncertain import UncertainSection
 
 #: most design variables of a study (the design-space dimension)
 MAX_VARIABLES = 1000
@@ -106,8 +107,9 @@ class StudyFile(Schema):
     fixed: dict[str, Number | Flag | Text] | None = None
     outputs: dict[str, OutputSection | None] | None = None
     pipeline: Annotated[list[PipelineEntry], Field(max_length=MAX_STEPS)] | None = None
-    #: uncertain model parameters, validated by :func:`workflows.sensitivity.uncertain.parse_uncertain`
-    uncertain: Any = None
+    #: uncertain model parameters (checked against the adapter by
+    #: :func:`workflows.sensitivity.uncertain.parse_uncertain`)
+    uncertain: UncertainSection | None = None
 
     @model_validator(mode="after")
     def _names_and_limits(self):

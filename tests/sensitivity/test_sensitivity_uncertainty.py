@@ -111,6 +111,14 @@ def test_latin_hypercube_has_one_point_per_stratum():
      "uncertain.shift.mode"),
     ("shift: {parameter: 'data:offset', distribution: lognormal, lower: 0, upper: 1}",
      "uncertain.shift.distribution"),
+    ("shift: {parameter: 'data:offset', lower: 0, upper: 1}", "uncertain.shift.distribution"),
+    ("shift: {parameter: 'data:offset', distribution: uniform, upper: 1}",
+     "uncertain.shift.lower: expected a number"),
+    ("shift: {parameter: 'data:offset', distribution: uniform, lower: 0, upper: 1, std: 1}",
+     "uncertain.shift.std: expected one of parameter, distribution, lower, upper"),
+    ("null: {parameter: 'data:offset', distribution: uniform, lower: 0, upper: 1}",
+     "uncertain.None: expected a text key"),
+    ("shift: 7", "uncertain.shift: expected a mapping"),
 ])
 def test_bad_uncertain_parameters_exit_2_naming_file_and_key(tmp_path, capsys, spec, key):
     path = write(tmp_path, spec)

@@ -26,16 +26,58 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
+from pydantic import Field, model_validator
 
 from simulators.errors import InputError
+from simulators.schema_types import Expected, Number, Schema, Text, input_error
 
 DISTRIBUTIONS = {"uniform": ("lower", "upper"), "normal": ("mean", "std"),
                  "triangular": ("lower", "mode", "upper")}
 #: a normal distribution is truncated at mean +- this many standard deviations
 NORMAL_TRUNCATION_STD = 3.0
+
+
+class UncertainSpec(Schema):
+    """One ``uncertain.<name>`` entry of a study file: a data-file parameter and its distribution with
+    exactly the values that distribution takes (:data:`DISTRIBUTIONS`), ordered as it needs."""
+
+    parameter: Annotated[Text, Expected("a data-file parameter '<file>:<key path>' (text)")]
+    distribution: Literal[tuple(DISTRIBUTIONS)]  # type: ignore[valid-type]
+    lower: Number | None = None
+    upper: Number | None = None
+    mean: Number | None = None
+    std: Number | None = None
+    mode: Number | None = None
+
+    @model_validator(mode="after")
+    def _the_distributions_values(self):
+        fields = DISTRIBUTIONS[self.distribution]
+        for name in ("lower", "mode", "upper", "mean", "std"):
+            given = getattr(self, name) is not None
+            if given and name not in fields:
+                raise input_error(name, f"one of parameter, distribution, {', '.join(fields)}", name)
+            if not given and name in fields:
+                raise input_error(name, f"a number ({self.distribution} distribution)")
+        if self.distribution == "normal" and not self.std > 0:
+            raise input_error("std", "a positive standard deviation", self.std)
+        if self.distribution in ("uniform", "triangular") and not self.lower < self.upper:
+            raise input_error("upper", f"a value above lower ({self.lower:g})", self.upper)
+        if self.distribution == "triangular" and not self.lower <= self.mode <= self.upper:
+            raise input_error("mode", f"a value in [lower, upper] = [{self.lower:g}, {self.upper:g}]",
+                              self.mode)
+        return self
+
+    def values(self) -> dict[str, float]:
+        return {f: float(getattr(self, f)) for f in DISTRIBUTIONS[self.distribution]}
+
+
+#: the study file's ``uncertain:`` section (names of the user's choice)
+UncertainSection = Annotated[dict[Text, UncertainSpec],
+                             Field(min_length=1),
+                             Expected("a mapping {name: {parameter, distribution, ...}}")]
 
 
 @dataclass(frozen=True)
@@ -82,49 +124,19 @@ def latin_hypercube(params: Sequence[UncertainParameter], n: int, *, seed: int =
     return np.column_stack([q.ppf(p[:, j]) for j, q in enumerate(params)]) if params else np.zeros((n, 0))
 
 
-def _number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and np.isfinite(value)
-
-
-def _check_bounds(kind: str, v: Mapping[str, float], file: Any, key: str) -> None:
-    if kind == "normal" and not v["std"] > 0:
-        raise InputError(file, f"{key}.std", "a positive standard deviation", got=v["std"])
-    if kind in ("uniform", "triangular") and not v["lower"] < v["upper"]:
-        raise InputError(file, f"{key}.upper", f"a value above lower ({v['lower']:g})", got=v["upper"])
-    if kind == "triangular" and not v["lower"] <= v["mode"] <= v["upper"]:
-        raise InputError(file, f"{key}.mode", f"a value in [lower, upper] = [{v['lower']:g}, {v['upper']:g}]",
-                         got=v["mode"])
-
-
 def _listing(names: Sequence[str], limit: int = 8) -> str:
     shown = ", ".join(list(names)[:limit])
     return shown + (f", ... ({len(names)} in all)" if len(names) > limit else "") if names else "none"
 
 
-def parse_parameter(name: str, raw: Any, file: Any, parameters: Mapping[str, Any]) -> UncertainParameter:
-    """One ``uncertain.<name>`` entry, checked against the adapter's parameters."""
-    key = f"uncertain.{name}"
-    if not isinstance(raw, Mapping):
-        raise InputError(file, key, "a mapping {parameter, distribution, ...}", got=raw)
-    target = raw.get("parameter")
-    if not isinstance(target, str) or target not in parameters:
-        raise InputError(file, f"{key}.parameter",
+def parse_parameter(name: str, spec: UncertainSpec, file: Any, parameters: Mapping[str, Any]
+                    ) -> UncertainParameter:
+    """One schema-validated ``uncertain.<name>`` entry, checked against the adapter's parameters."""
+    if spec.parameter not in parameters:
+        raise InputError(file, f"uncertain.{name}.parameter",
                          f"a numeric key of the adapter's data files ({_listing(sorted(parameters))})",
-                         got=target)
-    kind = raw.get("distribution")
-    if kind not in DISTRIBUTIONS:
-        raise InputError(file, f"{key}.distribution", f"one of {', '.join(DISTRIBUTIONS)}", got=kind)
-    fields = DISTRIBUTIONS[kind]
-    for extra in raw:
-        if extra not in ("parameter", "distribution", *fields):
-            raise InputError(file, f"{key}.{extra}", f"one of parameter, distribution, {', '.join(fields)}",
-                             got=extra)
-    for f in fields:
-        if not _number(raw.get(f)):
-            raise InputError(file, f"{key}.{f}", f"a number ({kind} distribution)", got=raw.get(f))
-    values = {f: float(raw[f]) for f in fields}
-    _check_bounds(kind, values, file, key)
-    return UncertainParameter(name, target, kind, values)
+                         got=spec.parameter)
+    return UncertainParameter(name, spec.parameter, spec.distribution, spec.values())
 
 
 def check_support(param: UncertainParameter, file: Any, adapter: Any) -> None:
@@ -150,17 +162,14 @@ def check_support(param: UncertainParameter, file: Any, adapter: Any) -> None:
                              f"its loader accepts ({exc.key}: {exc.expected})", got=value) from None
 
 
-def parse_uncertain(raw: Any, file: Any, adapter: Any) -> tuple[UncertainParameter, ...]:
-    """The study's ``uncertain:`` section (``()`` when absent)."""
-    if raw is None:
+def parse_uncertain(section: Mapping[str, UncertainSpec] | None, file: Any, adapter: Any
+                    ) -> tuple[UncertainParameter, ...]:
+    """The study's schema-validated ``uncertain:`` section (``()`` when absent), checked against the
+    adapter: each parameter one it exposes, once, with a support its data file's loader accepts."""
+    if not section:
         return ()
-    if not isinstance(raw, Mapping) or not raw:
-        raise InputError(file, "uncertain", "a mapping {name: {parameter, distribution, ...}}", got=raw)
     parameters = adapter.parameters() if hasattr(adapter, "parameters") else {}
-    for n in raw:
-        if not isinstance(n, str):  # YAML 1.1 reads off / no / yes as booleans
-            raise InputError(file, f"uncertain.{n}", "a parameter name (text; quote yes, no, on, off)", got=n)
-    out = tuple(parse_parameter(str(n), spec, file, parameters) for n, spec in raw.items())
+    out = tuple(parse_parameter(name, spec, file, parameters) for name, spec in section.items())
     for p in out:
         check_support(p, file, adapter)
     seen = [p.parameter for p in out]

@@ -39,17 +39,34 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
+from pydantic import model_validator
 
 from simulators.adapter import Adapter, Evaluation, Port
-from simulators.errors import InputError
-from simulators.schema_types import Number, Schema
+from simulators.data_file import load_yaml_mapping, validate
+from simulators.schema_types import Number, Schema, Text, input_error, integer, real
 
 _N_DEFAULT = 14
 _PROBLEMS = ("branin", "sphere", "rosenbrock", "rastrigin", "zdt1", "bisphere", "branin_partial")
-_CONFIG_KEYS = {"problem", "dimension", "work_s", "numpy_work", "data"}
+
+
+class AnalyticConfig(Schema):
+    """``adapter.config`` of the analytic problems."""
+
+    problem: Literal[_PROBLEMS]  # type: ignore[valid-type]
+    # 1000: the study's MAX_VARIABLES
+    dimension: integer(2, 1000, description="an integer from 2 to 1000 (the number of variables)") | None = None
+    work_s: real(0.0, 60.0, description="a number of CPU seconds per evaluation in [0, 60]") = 0.0
+    numpy_work: integer(0, 100_000, description="an integer from 0 to 100000 (numpy operations per evaluation)") = 0
+    data: Text | None = None
+
+    @model_validator(mode="after")
+    def _branin_is_two_dimensional(self):
+        if self.problem in ("branin", "branin_partial") and self.dimension not in (None, 2):
+            raise input_error("dimension", "2 (Branin is 2-D) or no key", self.dimension)
+        return self
 
 
 class AnalyticDataFile(Schema):
@@ -74,30 +91,7 @@ class AnalyticAdapter(Adapter):
 
     # -- configuration --------------------------------------------------------------------------------
     def check(self) -> None:
-        where = "adapter.config"
-        unknown = sorted(set(self.config) - _CONFIG_KEYS)
-        if unknown:
-            raise InputError(
-                self.source,
-                f"{where}.{unknown[0]}",
-                f"one of the keys {', '.join(sorted(_CONFIG_KEYS))}",
-                got=unknown[0],
-            )
-        problem = self.config.get("problem")
-        if problem not in _PROBLEMS:
-            raise InputError(self.source, f"{where}.problem", f"one of {', '.join(_PROBLEMS)}", got=problem)
-        dim = self.config.get("dimension", _N_DEFAULT)
-        if problem in ("branin", "branin_partial"):
-            if "dimension" in self.config and dim != 2:
-                raise InputError(self.source, f"{where}.dimension", "2 (Branin is 2-D) or no key", got=dim)
-        elif isinstance(dim, bool) or not isinstance(dim, int) or not 2 <= dim <= 1000:  # 1000: MAX_VARIABLES
-            raise InputError(self.source, f"{where}.dimension", "an integer in [2, 1000]", got=dim)
-        work = self.config.get("work_s", 0.0)
-        if isinstance(work, bool) or not isinstance(work, (int, float)) or not 0.0 <= work <= 60.0:
-            raise InputError(self.source, f"{where}.work_s", "a number of seconds in [0, 60]", got=work)
-        numpy_work = self.config.get("numpy_work", 0)
-        if isinstance(numpy_work, bool) or not isinstance(numpy_work, int) or not 0 <= numpy_work <= 100_000:
-            raise InputError(self.source, f"{where}.numpy_work", "an integer in [0, 100000]", got=numpy_work)
+        validate(AnalyticConfig, dict(self.config), self.source, key="adapter.config")
 
     @property
     def problem(self) -> str:
@@ -136,8 +130,6 @@ class AnalyticAdapter(Adapter):
     # -- data-file parameters (uncertainty studies; simulators.data_parameters) ------------------------
     def _data(self) -> dict:
         """The ``data`` file's ``offset`` and ``scale`` (schema :class:`AnalyticDataFile`)."""
-        from simulators.data_file import load_yaml_mapping, validate
-
         if "data" not in self.config:
             return {}
         document = load_yaml_mapping(self.base_dir / str(self.config["data"]), "analytic data file")

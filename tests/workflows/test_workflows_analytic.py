@@ -78,3 +78,20 @@ def test_branin_partial_raises_on_part_of_domain():
 def test_bad_config(config, key):
     with pytest.raises(InputError, match=key.replace(".", "\\.")):
         AnalyticAdapter(config, base_dir=".", source="s.yaml").check()
+
+
+@pytest.mark.parametrize(("config", "key", "expected"), [
+    ({"problem": "ackley"}, "adapter.config.problem", "one of branin"),
+    ({"problem": "sphere", "dimension": 1}, "adapter.config.dimension", "an integer from 2 to 1000"),
+    ({"problem": "sphere", "dimension": 2.5}, "adapter.config.dimension", "integer"),
+    ({"problem": "branin", "dimension": 3}, "adapter.config.dimension", "2 (Branin is 2-D)"),
+    ({"problem": "sphere", "work_s": -1}, "adapter.config.work_s", "in [0, 60]"),
+    ({"problem": "sphere", "numpy_work": True}, "adapter.config.numpy_work", "integer"),
+    ({"problem": "sphere", "colour": "red"}, "adapter.config.colour", "a known key"),
+])
+def test_bad_config_names_the_key(config, key, expected):
+    """The analytic adapter's configuration is validated by its schema (AnalyticConfig)."""
+    adapter = AnalyticAdapter(config, base_dir=".")
+    with pytest.raises(InputError) as error:
+        adapter.check()
+    assert error.value.key == key and expected in error.value.expected

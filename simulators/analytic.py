@@ -57,9 +57,10 @@ class AnalyticConfig(Schema):
 
     problem: Literal[_PROBLEMS]  # type: ignore[valid-type]
     # 1000: the study's MAX_VARIABLES
-    dimension: integer(2, 1000, description="an integer from 2 to 1000 (the number of variables)") | None = None
+    dimension: integer(2, 1000, description="an integer from 2 to 1000 (the number of variables)") \
+        | None = None
     work_s: real(0.0, 60.0, description="a number of CPU seconds per evaluation in [0, 60]") = 0.0
-    numpy_work: integer(0, 100_000, description="an integer from 0 to 100000 (numpy operations per evaluation)") = 0
+    numpy_work: integer(0, 100_000, description="an integer from 0 to 100000 (numpy operations per call)") = 0
     data: Text | None = None
 
     @model_validator(mode="after")

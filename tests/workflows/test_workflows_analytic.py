@@ -82,10 +82,10 @@ def test_bad_config(config, key):
 
 @pytest.mark.parametrize(("config", "key", "expected"), [
     ({"problem": "ackley"}, "adapter.config.problem", "one of branin"),
-    ({"problem": "sphere", "dimension": 1}, "adapter.config.dimension", "an integer from 2 to 1000"),
+    ({"problem": "sphere", "dimension": 1}, "adapter.config.dimension", "an integer in [2, 1000]"),
     ({"problem": "sphere", "dimension": 2.5}, "adapter.config.dimension", "integer"),
     ({"problem": "branin", "dimension": 3}, "adapter.config.dimension", "2 (Branin is 2-D)"),
-    ({"problem": "sphere", "work_s": -1}, "adapter.config.work_s", "in [0, 60]"),
+    ({"problem": "sphere", "work_s": -1}, "adapter.config.work_s", "<= 60"),
     ({"problem": "sphere", "numpy_work": True}, "adapter.config.numpy_work", "integer"),
     ({"problem": "sphere", "colour": "red"}, "adapter.config.colour", "a known key"),
 ])

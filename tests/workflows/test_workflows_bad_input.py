@@ -231,6 +231,7 @@ CASES: list[tuple[str, Callable[[Path], list[str]]]] = [
     ("trim aircraft binary", _file_command(["trim", "--mass-kg", "2300", "--airspeed-kt", "60"], BO105,
                                            BINARY)),
     ("engine power NaN", _cli("engine", str(STUDIES / ENGINE), "--power-kW", "nan")),
+    ("engine power 1e30 kW", _cli("engine", str(STUDIES / ENGINE), "--power-kW", "1e30")),
     ("engine Mach 5", _cli("engine", str(STUDIES / ENGINE), "--power-kW", "300", "--mach", "5")),
     ("engine file binary", _file_command(["engine", "--power-kW", "300"], ENGINE, BINARY)),
     ("engine file alias bomb", _file_command(["engine", "--power-kW", "300"], ENGINE, BOMB.encode())),

@@ -40,7 +40,7 @@ def _check(value: float, option: str, lo: float, hi: float, what: str) -> None:
 def main(args: argparse.Namespace) -> int:
     from simulators.rotorcraft.engine import Powerplant, load_engine
 
-    _check(args.power_kW, "--power-kW", 1e-9, 1e5, "a shaft power > 0 kW")
+    _check(args.power_kW, "--power-kW", 1e-9, 1e5, "a shaft power above 0 and at most 100000 kW")
     _check(args.altitude_ft, "--altitude-ft", -1600.0, 20000.0, "an altitude in -1600 .. 20000 ft")
     _check(args.mach, "--mach", 0.0, 0.6, "a Mach number in 0 .. 0.6")
     _check(args.isa_dev_K, "--isa-dev-K", -60.0, 60.0, "an ISA deviation in -60 .. 60 K")

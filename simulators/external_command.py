@@ -45,33 +45,52 @@ import subprocess
 import tempfile
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
+
+from pydantic import AfterValidator, Field
 
 from simulators.adapter import Adapter, Evaluation, Port
-from simulators.declared_ports import parse_ports
+from simulators.data_file import validate
+from simulators.declared_ports import InputPorts, OutputPorts, declared_ports
 from simulators.errors import InputError
 from simulators.process_ties import program_preexec
 from simulators.python_function import split_outputs
+from simulators.schema_types import Expected, NonEmptyText, Number, Schema, Text, integer, real
 
-_KEYS = (
-    "command",
-    "inputs",
-    "outputs",
-    "input_file",
-    "template",
-    "output_file",
-    "timeout_s",
-    "env",
-    "keep_workdir",
-    "keep_failed",
-    "scratch_dir",
-)
 _PLACEHOLDERS = ("{inputs}", "{outputs}", "{workdir}", "{study_dir}")
 _TEMPLATE_FIELD = re.compile(r"\{\{\s*([A-Za-z0-9_.\-]+)\s*\}\}")
 STDERR_TAIL_CHARS = 2000
 KEEP_FAILED = 20  # failed scratch directories kept per study by default
 _CONTROL = re.compile(r"[\x00-\x1f\x7f\x85\u2028\u2029]")
 _FAILED_MARK = "FAILED"  # written in a kept failed scratch directory (with the reason)
+
+
+def _inside_scratch(value: str) -> str:
+    if not value or Path(value).is_absolute() or ".." in Path(value).parts:
+        raise ValueError("a file name inside the scratch directory")
+    return value
+
+
+ScratchFile = Annotated[Text, AfterValidator(_inside_scratch),
+                        Expected("a file name inside the scratch directory")]
+Arguments = Annotated[NonEmptyText | Annotated[list[Text], Field(min_length=1)],
+                      Expected("a non-empty list of program arguments")]
+
+
+class CommandConfig(Schema):
+    """``adapter.config`` of the ``command`` adapter (the keys of the module docstring)."""
+
+    command: Arguments
+    inputs: InputPorts
+    outputs: OutputPorts
+    input_file: ScratchFile = "inputs.json"
+    output_file: ScratchFile = "outputs.json"
+    template: NonEmptyText | None = None
+    timeout_s: real(gt=0.0, description="a positive, finite number of seconds") = 600.0
+    env: Annotated[dict[Text, Text | Number], Expected("a mapping NAME: value")] = {}
+    keep_workdir: Literal["failed", "always", "never"] = "failed"
+    keep_failed: integer(0, description="a whole number of scratch directories >= 0") = KEEP_FAILED
+    scratch_dir: NonEmptyText | None = None
 
 
 class CommandFailed(RuntimeError):
@@ -114,39 +133,10 @@ class CommandAdapter(Adapter):
 
     def check(self) -> None:
         c = self.config
-        for key in c:
-            if key not in _KEYS:
-                raise self._error(key, f"one of the keys {', '.join(_KEYS)}", key)
-        command = c.get("command")
-        if isinstance(command, str):
-            command = command.split()
-        if not isinstance(command, list) or not command or not all(isinstance(a, str) for a in command):
-            raise self._error("command", "a non-empty list of program arguments", c.get("command"))
-        self._inputs, self._defaults = parse_ports(
-            c.get("inputs"), self.source, self._where("inputs"), defaults=True
-        )
-        self._outputs, _ = parse_ports(c.get("outputs"), self.source, self._where("outputs"), defaults=False)
-        for key, default in (("input_file", "inputs.json"), ("output_file", "outputs.json")):
-            value = c.get(key, default)
-            if (
-                not isinstance(value, str)
-                or not value
-                or Path(value).is_absolute()
-                or ".." in Path(value).parts
-            ):
-                raise self._error(key, "a file name inside the scratch directory", value)
-        timeout = c.get("timeout_s", 600)
-        if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
-            raise self._error("timeout_s", "a positive number of seconds", timeout)
-        env = c.get("env", {})
-        if not isinstance(env, Mapping) or not all(isinstance(v, (str, int, float)) for v in env.values()):
-            raise self._error("env", "a mapping NAME: value", env)
-        keep = c.get("keep_workdir", "failed")
-        if keep not in ("failed", "always", "never"):
-            raise self._error("keep_workdir", "failed, always or never", keep)
-        kept = c.get("keep_failed", KEEP_FAILED)
-        if isinstance(kept, bool) or not isinstance(kept, int) or kept < 0:
-            raise self._error("keep_failed", "a whole number of scratch directories >= 0", kept)
+        config = validate(CommandConfig, dict(c), self.source, key="adapter.config")
+        command = config.command.split() if isinstance(config.command, str) else list(config.command)
+        self._inputs, self._defaults = declared_ports(config.inputs)
+        self._outputs, _ = declared_ports(config.outputs)
         for name, value in self._defaults.items():
             if isinstance(value, str) and "template" in c and control_character(value):
                 raise self._error(

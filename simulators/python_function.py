@@ -23,15 +23,26 @@ import json
 import sys
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
+from pydantic import Field
 
 from simulators.adapter import Adapter, Evaluation, Port
-from simulators.declared_ports import parse_ports
+from simulators.data_file import validate
+from simulators.declared_ports import InputPorts, OutputPorts, declared_ports
 from simulators.errors import InputError
+from simulators.schema_types import Expected, Schema
 
-_KEYS = ("function", "inputs", "outputs", "call")
+
+class PythonConfig(Schema):
+    """``adapter.config`` of the ``python`` adapter."""
+
+    function: Annotated[str, Field(strict=True, pattern=r"^[A-Za-z_][\w.]*:[A-Za-z_]\w*$"),
+                        Expected("module:function")]
+    inputs: InputPorts
+    outputs: OutputPorts
+    call: Literal["mapping", "keywords"] = "mapping"
 
 
 def split_outputs(result: Any, what: str) -> Evaluation:
@@ -113,24 +124,10 @@ class PythonFunctionAdapter(Adapter):
     def check(self) -> None:
         """Validate the configuration and find the function's module and definition by reading its
         source (:func:`module_source`, :func:`defines`): validating never imports the user's code."""
-        for key in self.config:
-            if key not in _KEYS:
-                raise InputError(
-                    self.source, self._where(key), f"one of the keys {', '.join(_KEYS)}", got=key
-                )
-        spec = self.config.get("function")
-        module, _, attr = spec.partition(":") if isinstance(spec, str) else ("", "", "")
-        if not module or not attr:
-            raise InputError(self.source, self._where("function"), "module:function", got=spec)
-        self._inputs, self._defaults = parse_ports(
-            self.config.get("inputs"), self.source, self._where("inputs"), defaults=True
-        )
-        self._outputs, _ = parse_ports(
-            self.config.get("outputs"), self.source, self._where("outputs"), defaults=False
-        )
-        call = self.config.get("call", "mapping")
-        if call not in ("mapping", "keywords"):
-            raise InputError(self.source, self._where("call"), "mapping or keywords", got=call)
+        config = validate(PythonConfig, dict(self.config), self.source, key="adapter.config")
+        module, _, attr = config.function.partition(":")
+        self._inputs, self._defaults = declared_ports(config.inputs)
+        self._outputs, _ = declared_ports(config.outputs)
         self._source_file = self._locate(module, attr)
 
     def _locate(self, module_name: str, attr: str) -> Path | None:

@@ -96,6 +96,24 @@ def test_python_adapter_bad_function(model_study):
         load_study(path)
 
 
+@pytest.mark.parametrize(("old", "new", "key"), [
+    ("model:evaluate", "model.evaluate", "function"),          # no colon
+    ("model:evaluate", "'model:'", "function"),
+    ("c: {default: 2.0}", "c: {default: .inf}", "inputs.c.default"),
+    ("c: {default: 2.0}", "c: {default: [2.0]}", "inputs.c.default"),
+    ("c: {default: 2.0}", "c: {default: 2.0, unit: m}", "inputs.c.unit"),
+    ("model:evaluate", "model:evaluate\n    call: positional", "call"),
+])
+def test_python_adapter_configuration_names_the_key(model_study, old, new, key):
+    """The python adapter's configuration is validated by its schema (PythonConfig)."""
+    path = model_study()
+    assert old in path.read_text()
+    path.write_text(path.read_text().replace(old, new))
+    with pytest.raises(InputError) as error:
+        load_study(path)
+    assert error.value.key == f"adapter.config.{key}", error.value
+
+
 PROGRAM = """\
 import json, sys, time
 inputs = json.load(open(sys.argv[1]))

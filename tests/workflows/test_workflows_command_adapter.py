@@ -165,3 +165,32 @@ def test_the_documented_example_runs_a_program_of_the_study_folder(tmp_path, wri
         records = campaign.records()
     assert len(records) == 5
     assert all(r.status == "ok" and r.outputs["f"] == pytest.approx(2.0 * r.design["a"]) for r in records)
+
+
+@pytest.mark.parametrize(("extra", "key"), [
+    ("timeout_s: .inf", "adapter.config.timeout_s"),        # inf: every design would be stored as failed
+    ("timeout_s: 0", "adapter.config.timeout_s"),
+    ("input_file: ../outside.json", "adapter.config.input_file"),
+    ("output_file: /tmp/x.json", "adapter.config.output_file"),
+    ("keep_workdir: sometimes", "adapter.config.keep_workdir"),
+    ("env: {A: [1, 2]}", "adapter.config.env"),
+    ("colour: red", "adapter.config.colour"),
+])
+def test_bad_configuration_names_the_key(tmp_path, write_study, extra, key):
+    """The command adapter's configuration is validated by its schema (CommandConfig)."""
+    with pytest.raises(InputError) as error:
+        load_study(_study(write_study, f"[{sys.executable}, model.py]", extra, name="bad.yaml"))
+    assert error.value.key.startswith(key), error.value
+
+
+def test_bad_port_declarations_name_the_key(tmp_path, write_study):
+    """Declared inputs and outputs (simulators/declared_ports.py): a NaN default, an unknown key."""
+    text = _study(write_study, f"[{sys.executable}, model.py]").read_text()
+    for old, new, key in (("label: {default: plain}", "label: {default: .nan}", "inputs.label.default"),
+                          ("label: {default: plain}", "label: {unit: m}", "inputs.label.unit"),
+                          ("outputs: [f]", "outputs: []", "outputs")):
+        bad = tmp_path / "ports.yaml"
+        bad.write_text(text.replace(old, new))
+        with pytest.raises(InputError) as error:
+            load_study(bad)
+        assert error.value.key == f"adapter.config.{key}", error.value

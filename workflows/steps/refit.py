@@ -44,11 +44,31 @@ def distinct_designs(X: np.ndarray, lower: np.ndarray, upper: np.ndarray, tol: f
     (measured: an RBF on 16 Branin designs, two 1e-15 apart, coefficients 2e16, predictions that
     change by 30 within 1e-3 of the pair)."""
     U = (np.asarray(X, dtype=float) - lower) / (upper - lower)
-    keep: list[int] = []
-    for i, u in enumerate(U):
-        if not keep or np.min(np.max(np.abs(U[keep] - u), axis=1)) > tol:
-            keep.append(i)
-    return np.array(keep, dtype=int)
+    kept = np.ones(len(U), dtype=bool)
+    for i, earlier in near_earlier(U, tol):  # in index order: an earlier design's fate is known
+        close = np.max(np.abs(U[earlier[kept[earlier]]] - U[i]), axis=1) <= tol
+        kept[i] = not close.any()
+    return np.flatnonzero(kept)
+
+
+def near_earlier(U: np.ndarray, tol: float) -> list[tuple[int, np.ndarray]]:
+    """``(i, earlier)`` for each design ``i`` of ``U`` (n, d) with an earlier one (index below ``i``)
+    whose first coordinate is within ``2 tol`` of its own (a superset of those within ``tol`` in
+    every coordinate), in increasing ``i``: the only designs :func:`distinct_designs` can drop, found
+    by one sort instead of a scan of every earlier design per design."""
+    if len(U) < 2:
+        return []
+    order = np.argsort(U[:, 0], kind="stable")
+    first = U[order, 0]
+    lo = np.searchsorted(first, first - 2.0 * tol, side="left")
+    hi = np.searchsorted(first, first + 2.0 * tol, side="right")
+    out = []
+    for k in np.flatnonzero(hi - lo > 1):
+        i, window = order[k], order[lo[k]:hi[k]]
+        earlier = np.sort(window[window < i])
+        if earlier.size:
+            out.append((int(i), earlier))
+    return sorted(out, key=lambda pair: pair[0])
 
 
 def krg_nuggets(surfaces: SurfaceSet, nugget: float) -> dict[str, float]:

@@ -41,7 +41,7 @@ class KrigingPredictor:
     centre: np.ndarray          # mean of the standardised training inputs (d,)
     root: np.ndarray            # sqrt(theta*) (d,)
     centred: np.ndarray         # X* - centre (n, d)
-    train: np.ndarray           # (X* - centre) * root (n, d)
+    train_twice: np.ndarray     # 2 (X* - centre) * root (n, d): the product's factor 2 folded in, exactly
     train_sq: np.ndarray        # |train_i|^2 (n,)
     gamma: np.ndarray           # R^-1 (y - F beta) (n,)
     beta: np.ndarray            # regression coefficients (p,)
@@ -56,8 +56,7 @@ class KrigingPredictor:
     def _correlations(self, xs: np.ndarray) -> np.ndarray:
         """r (m, n) at standardised inputs ``xs`` (m, d)."""
         z = (xs - self.centre) * self.root
-        e = z @ self.train.T
-        e *= 2.0
+        e = z @ self.train_twice.T  # = 2 (z @ train.T) to the bit: scaling by 2 is exact
         e -= np.einsum("ij,ij->i", z, z)[:, None]
         e -= self.train_sq[None, :]
         np.minimum(e, 0.0, out=e)  # a squared distance is >= 0: round-off below it is cut
@@ -124,7 +123,7 @@ def kriging_predictor(model) -> KrigingPredictor | None:
         centre=centre,
         centred=centred,
         root=root,
-        train=scaled,
+        train_twice=2.0 * scaled,
         train_sq=np.einsum("ij,ij->i", scaled, scaled),
         gamma=np.asarray(model.optimal_par["gamma"], dtype=float).ravel(),
         beta=np.asarray(model.optimal_par["beta"], dtype=float).ravel(),

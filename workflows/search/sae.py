@@ -59,6 +59,14 @@ def _reflect(u: np.ndarray) -> np.ndarray:
     return np.where(u > 1.0, 2.0 - u, u)
 
 
+def _centres(parents: np.ndarray, picks: np.ndarray) -> np.ndarray:
+    """The mean of the parents each offspring picked, ``parents[picks].mean(axis=1)`` ((lambda, n) from
+    parents (mu, n) and picks (lambda, mu)) to the bit (both sum the picks in order, then divide),
+    gathered as (mu, lambda, n) and summed over its first axis: half the time of numpy's mean over
+    the middle axis."""
+    return parents[picks.T].sum(axis=0) / picks.shape[1]
+
+
 def _rank_key(f: np.ndarray, cv: np.ndarray) -> np.ndarray:
     """Order: feasible by objective, then infeasible by violation."""
     return np.lexsort((f, cv))
@@ -123,7 +131,7 @@ class SAE:
             run_converged = False
             for gen in range(self.max_generations):
                 picks = rng.integers(0, mu, size=(lam, mu))                        # z_j(1, mu), Eq. 7.2
-                centre = parents[picks].mean(axis=1)
+                centre = _centres(parents, picks)
                 delta = p_delta[picks].mean(axis=1) * np.exp(tau * rng.standard_normal(lam))
                 s = rng.standard_normal((lam, n))
                 u = _reflect(centre + delta[:, None] * s)                           # Eq. 7.1

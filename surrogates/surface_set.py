@@ -15,10 +15,9 @@ import numpy as np
 
 from surrogates.kriging import KrigingSurface
 from surrogates.kriging_starts import fit_searches, searched
-from surrogates.lazy_surfaces import LazySurfaces
 from surrogates.rbf import RBFSurface
 from surrogates.surface import Surface
-from surrogates.threads import training_threads
+from surrogates.threads import prediction_threads, training_threads
 from surrogates.validation import ValidationReport, leave_one_out
 
 #: method name -> estimator class (``kpls`` is Kriging with ``kind='KPLS'``)
@@ -207,7 +206,9 @@ class SurfaceSet:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if not names:
             return np.zeros((X.shape[0], 0))
-        return np.column_stack([np.asarray(self.surfaces_[n].predict(X), dtype=float).ravel() for n in names])
+        with prediction_threads():  # once for the batch, not per surface (surrogates.threads)
+            return np.column_stack([np.asarray(self.surfaces_[n].predict(X), dtype=float).ravel()
+                                    for n in names])
 
     def gradients_available(self, names: tuple[str, ...] | list[str]) -> bool:
         """Whether every surface of ``names`` has an analytic gradient (``Surface.gradient_available``)."""
@@ -218,8 +219,9 @@ class SurfaceSet:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if not names:
             return np.zeros((X.shape[0], 0, X.shape[1]))
-        return np.stack([np.asarray(self.surfaces_[n].predict_gradient(X), dtype=float) for n in names],
-                        axis=1)
+        with prediction_threads():
+            return np.stack([np.asarray(self.surfaces_[n].predict_gradient(X), dtype=float)
+                             for n in names], axis=1)
 
     def refit(
         self,
@@ -235,16 +237,20 @@ class SurfaceSet:
         and the COBYLA search on 600 x 14 data takes minutes. ``min_nugget``: per output, the smallest
         nugget (added to the diagonal of the correlation matrix) its surface is refitted with: points
         added close together (along a Pareto front) can make the matrix of long-range correlations
-        near singular, and the interpolant then oscillates between them. Each surface is refitted
-        when first read (:class:`surrogates.lazy_surfaces.LazySurfaces`: a search reads a few of its
-        set's surfaces), by the same call on the same data: the same surface to the bit."""
+        near singular, and the interpolant then oscillates between them."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
         new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper,
                          share=self.share)
         new.outputs_ = tuple(self.methods)
-        keywords = {name: {"keep_hyperparameters": keep_hyperparameters,
-                           "min_nugget": (min_nugget or {}).get(name)} for name in new.outputs_}
-        new.surfaces_ = LazySurfaces.refitted(self.surfaces_, X, Y, keywords)
+        new.surfaces_ = {
+            name: self.surfaces_[name].refit(
+                X,
+                np.asarray(Y[name], dtype=float),
+                keep_hyperparameters=keep_hyperparameters,
+                min_nugget=(min_nugget or {}).get(name),
+            )
+            for name in new.outputs_
+        }
         new.n_features_in_ = X.shape[1]
         return new
 
@@ -257,14 +263,9 @@ class SurfaceSet:
         0.4 % -> 2.7 %), so they keep their own."""
         return {
             name: nugget
-            for name, s in ((n, self._template(n)) for n in self.surfaces_)
+            for name, s in self.surfaces_.items()
             if nugget > 0 and isinstance(s, KrigingSurface) and s.kind == "KRG"
         }
-
-    def _template(self, name: str) -> Surface:
-        """``name``'s surface, or for one not yet refitted a surface of its class and options."""
-        lazy = self.surfaces_
-        return lazy.template(name) if isinstance(lazy, LazySurfaces) else lazy[name]
 
     def add(self, name: str, surface: Surface) -> SurfaceSet:
         """Add a fitted ``surface`` of an output ``name`` fitted elsewhere (e.g. a feasibility flag)."""

@@ -27,6 +27,7 @@ def training_threads():
 
 
 _BLAS_LIBRARIES: list | None = None
+_DEPTH = 0  # prediction blocks entered and not left (this process; the searches are single-threaded)
 
 
 def _blas_libraries() -> list:
@@ -45,15 +46,23 @@ def prediction_threads():
     (:mod:`surrogates.kriging_predictor`): the same rounding wherever a prediction runs, and no
     threads started for products of a few hundred designs (under load on two cores, two BLAS threads
     made a police SAE search 9x slower). threadpoolctl's library controllers are set directly
-    (about 10 us; its ``threadpool_limits`` context costs 350 us, as much as a batch's arithmetic)."""
+    (about 10 us; its ``threadpool_limits`` context costs 350 us, as much as a batch's arithmetic).
+    A block inside another costs nothing (:meth:`SurfaceSet.predict_matrix` holds one around its
+    surfaces' predictions)."""
+    global _DEPTH
+    if _DEPTH:  # inside another prediction block (a set's surfaces, one after the other): already one
+        yield
+        return
     libraries = _blas_libraries()
     before = [lib.get_num_threads() for lib in libraries]
+    _DEPTH += 1
     try:
         for lib, n in zip(libraries, before, strict=True):
             if n != 1:
                 lib.set_num_threads(1)
         yield
     finally:
+        _DEPTH -= 1
         for lib, n in zip(libraries, before, strict=True):
             if n != 1:
                 lib.set_num_threads(n)

@@ -46,3 +46,21 @@ def test_predictor_exponents_with_the_factor_folded_in_are_the_same_bits(kind):
     np.testing.assert_array_equal(p._correlations(xs), _doubled_after(p, xs))
     smt = s.models_[0].predict_values((probe - lower) / (upper - lower)).ravel()
     np.testing.assert_allclose(s.predict(probe), smt, rtol=1e-10, atol=0)
+
+
+def test_nested_prediction_blocks_hold_one_blas_thread_and_restore_the_count():
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from surrogates.threads import prediction_threads
+
+    def counts():
+        return [lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"]
+
+    with threadpool_limits(limits=2, user_api="blas"):
+        outside = counts()
+        with prediction_threads():
+            assert all(n == 1 for n in counts())
+            with prediction_threads():
+                assert all(n == 1 for n in counts())
+            assert all(n == 1 for n in counts())  # the inner block left the outer one's setting
+        assert counts() == outside

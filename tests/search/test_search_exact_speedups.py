@@ -13,7 +13,7 @@ from workflows.search.sae import _centres
 
 
 @pytest.mark.parametrize("lam,mu,n", [(75, 18, 14), (150, 37, 14), (300, 75, 14), (600, 150, 14),
-                                      (20, 2, 3), (9, 1, 5), (64, 60, 2)])
+                                      (20, 2, 3), (9, 1, 5), (64, 60, 2), (300, 75, 1)])
 def test_sae_centres_equal_numpys_mean_to_the_bit(lam, mu, n):
     rng = np.random.default_rng(lam * 1000 + mu)
     for _ in range(20):

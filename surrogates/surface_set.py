@@ -17,7 +17,7 @@ from surrogates.kriging import KrigingSurface
 from surrogates.kriging_starts import fit_searches, searched
 from surrogates.rbf import RBFSurface
 from surrogates.surface import Surface
-from surrogates.threads import training_threads
+from surrogates.threads import prediction_threads, training_threads
 from surrogates.validation import ValidationReport, leave_one_out
 
 #: method name -> estimator class (``kpls`` is Kriging with ``kind='KPLS'``)
@@ -206,7 +206,9 @@ class SurfaceSet:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if not names:
             return np.zeros((X.shape[0], 0))
-        return np.column_stack([np.asarray(self.surfaces_[n].predict(X), dtype=float).ravel() for n in names])
+        with prediction_threads():  # once for the batch, not per surface (surrogates.threads)
+            return np.column_stack([np.asarray(self.surfaces_[n].predict(X), dtype=float).ravel()
+                                    for n in names])
 
     def gradients_available(self, names: tuple[str, ...] | list[str]) -> bool:
         """Whether every surface of ``names`` has an analytic gradient (``Surface.gradient_available``)."""
@@ -217,8 +219,9 @@ class SurfaceSet:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if not names:
             return np.zeros((X.shape[0], 0, X.shape[1]))
-        return np.stack([np.asarray(self.surfaces_[n].predict_gradient(X), dtype=float) for n in names],
-                        axis=1)
+        with prediction_threads():
+            return np.stack([np.asarray(self.surfaces_[n].predict_gradient(X), dtype=float)
+                             for n in names], axis=1)
 
     def refit(
         self,

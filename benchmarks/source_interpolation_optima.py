@@ -56,17 +56,17 @@ def band_level_differences(interpolated, built, series) -> tuple[float, float]:
     """rms and largest |difference| [dB] of the source spectra of the two databases at every sample of
     the trajectory (its airspeed, flight-path angle and thrust), over every direction and band."""
     args = (series["airspeed_m_s"], series["flight_path_angle_rad"])
-    inv_i, spl_i, thrust_i, slope_i = interpolated.blend(*args)
-    inv_b, spl_b, thrust_b, slope_b = built.blend(*args)
-    assert np.array_equal(inv_i, inv_b)
-    log_t = np.log10(np.maximum(np.asarray(series["main_rotor_thrust_N"], dtype=float), 1.0))
-    # thrust correction slope * log10(T / T_u): the direction-independent part of each sample
-    shift = (slope_i[inv_i] * (log_t[:, None] - np.log10(thrust_i[inv_i])[:, None])
-             - slope_b[inv_b] * (log_t[:, None] - np.log10(thrust_b[inv_b])[:, None]))  # fmt: skip
+    blend_i, blend_b = interpolated.blend(*args), built.blend(*args)
+    assert np.array_equal(blend_i.corner, blend_b.corner)
+    thrust = np.asarray(series["main_rotor_thrust_N"], dtype=float)
+    # thrust correction: the direction-independent part of each sample
+    shift = blend_i.thrust_correction_db(thrust) - blend_b.thrust_correction_db(thrust)
+    node_diff = blend_i.spl - blend_b.spl                    # (nodes, nE, nA, 24)
     square_sum, count, largest = 0.0, 0, 0.0
-    for start in range(0, len(inv_i), 64):
+    for start in range(0, len(thrust), 64):
         k = slice(start, start + 64)
-        diff = (spl_i - spl_b)[inv_i[k]].astype(float) + shift[k][:, None, None, :]
+        diff = np.einsum("tc,tceab->teab", blend_i.weight[k], node_diff[blend_i.corner[k]])
+        diff += shift[k][:, None, None, :]
         square_sum += float(np.sum(diff**2))
         count += diff.size
         largest = max(largest, float(np.abs(diff).max()))

@@ -51,6 +51,17 @@ def ten_db_down_mask(levels_db) -> np.ndarray:
     return (k >= first) & (k <= last) & np.isfinite(peak)
 
 
+def ten_db_down_edge_weight(inside, outside, threshold):
+    """Weight of the record just outside a 10 dB-down point: 1 - x, x = (threshold - outside) /
+    (inside - outside) the crossing's place between the two records (linear in level). A36.4.5.5 takes
+    the record closest to PNLTM - 10 (weight 1 for x < 1/2, 0 above); this is its linear interpolation
+    (the same on average over x), and A36.4.5.1's integral from the crossing time: 1 when the outside
+    record reaches the threshold, 0 when the crossing reaches the inside record."""
+    span = inside - outside
+    x = np.where(span > 0.0, (threshold - outside) / np.where(span > 0.0, span, 1.0), 1.0)
+    return np.clip(1.0 - x, 0.0, 1.0)
+
+
 def duration_correction_db(pnlt_db, dt_s: float = 0.5) -> np.ndarray:
     """Duration correction D (A36.4.5.1) of PNLT time histories (last axis = time)."""
     pnlt = np.asarray(pnlt_db, dtype=float)

@@ -8,11 +8,22 @@ prescribes) before EPNL, LAmax (slow), SEL and LAeq are computed (14 CFR 36 Appe
 
 Work is limited to the part of the flight that matters for each observer: the flight is cut into
 chunks of 16 samples; an observer keeps the chunks from the first to the last one whose nearest
-possible distance is within ``window_db`` of its closest pass (spherical spreading plus absorption at
-250 Hz) and within ``max_range_m``. Levels that are further down do not change EPNL or SEL (both
-integrate over the 10 dB-down interval) and change LAeq by less than 10 log10(1 + 10^(-window/10)) per
-skipped sample. Observers are processed in groups of similar window length (numpy arrays
-observers x time x bands, no loops over time).
+possible distance is within ``window_db`` plus the source's directivity spread (the largest max - min
+over directions of its overall level, ``HemisphereDatabase.directivity_spread_db``) of its closest pass
+(spherical spreading plus absorption at 250 Hz) and within ``max_range_m``: a skipped record is then about
+``window_db`` below the loudest one whatever the direction it is heard in, so EPNL and SEL (integrals
+over the 10 dB-down interval) do not depend on where the cut falls; LAeq changes by less than
+10 log10(1 + 10^(-window/10)) per skipped sample. (Without the spread, the police loiter's EPNL lost
+0.19 dB and jumped by up to 0.4 dB per observer as 8 s chunks entered the window: issue 12.) Observers
+are processed in groups of similar window length (numpy arrays observers x time x bands, no loops over
+time). Spectra are summed in float64 and the database is blended at each sample's exact condition.
+
+Continuity in the flight path (issue 12): the evaluation stride is blended across its switches
+(:mod:`stride_blend`), and the records just outside the 10 dB-down points count with the weight
+:func:`epnl.ten_db_down_edge_weight` (the linear interpolation of A36.4.5.5's closest-record rule), so
+EPNL, SEL and LAmax change continuously with the trajectory. What stays discontinuous is the standard's
+own: a second PNLT peak rising to PNLTM - 10 moves a 10 dB-down point to it (A36.4.5.5's largest
+duration), the noy table's step at SPL(d) and the tone correction's encircling tests (A36.4.3.1 step 2).
 """
 
 from __future__ import annotations
@@ -27,14 +38,15 @@ from simulators.rotorcraft.noise.flight_samples import FlightSamples
 from simulators.rotorcraft.noise.hemisphere import HemisphereDatabase
 from simulators.rotorcraft.noise.pnl import pnl_bands_first
 from simulators.rotorcraft.noise.propagation import PRESSURE_DOUBLING_DB, two_ray_gain_db
+from simulators.rotorcraft.noise.stride_blend import StrideBlend
 from simulators.rotorcraft.noise.tone_correction import tone_correction_bands_first
 
 CHUNK = 16
-STRIDE_DIVISOR = 5.0
+STRIDE_DIVISOR = 10.0
 MAX_STRIDE = 64
-MAX_RECORD_STRIDE = 8           # reception records of an event every dt x (its finest stride, <= 8)
+MAX_RECORD_STRIDE = 4           # reception records of an event every dt x (its finest stride, <= 4)
 FLOOR_DB = -300.0
-_GROUP_CELLS = 60_000          # observer-samples per group (x 24 bands in float32 ~ 6 MB per array)
+_GROUP_CELLS = 60_000          # observer-samples per group (x 24 bands in float64 ~ 12 MB per array)
 
 
 @dataclass(frozen=True)
@@ -61,7 +73,7 @@ class ObserverMetrics:
     laeq_db: np.ndarray
 
 
-def _events(samples: FlightSamples, observers_m: np.ndarray, prop: Propagation):
+def _events(samples: FlightSamples, observers_m: np.ndarray, prop: Propagation, window_db: float):
     """The parts of the flight each observer hears ("events": runs of relevant chunks).
 
     Returns arrays over events: observer index, first sample, number of samples, evaluation stride."""
@@ -79,8 +91,8 @@ def _events(samples: FlightSamples, observers_m: np.ndarray, prop: Propagation):
     closest = upper.min(axis=1)
     # farthest relevant distance: 20 log10(d) + alpha d = 20 log10(closest) + alpha closest + window
     # (monotonic in d; a few Newton steps per observer)
-    target = 20.0 * np.log10(closest) + alpha * closest + prop.window_db
-    d_max = closest * 10.0 ** (prop.window_db / 20.0)
+    target = 20.0 * np.log10(closest) + alpha * closest + window_db
+    d_max = closest * 10.0 ** (window_db / 20.0)
     for _ in range(8):
         f = 20.0 * np.log10(d_max) + alpha * d_max - target
         d_max = np.maximum(d_max - f / (20.0 / (np.log(10.0) * d_max) + alpha), closest)
@@ -94,15 +106,19 @@ def _events(samples: FlightSamples, observers_m: np.ndarray, prop: Propagation):
     length = np.minimum(c_end * CHUNK, n_t) - start
     # Stride: far from the aircraft the level changes on the time scale d / V, so every chunk is evaluated
     # every 2^k samples such that the aircraft moves at most d / STRIDE_DIVISOR between evaluations
-    # (linear interpolation of PNLT and L_A in between then errs by < 0.05 dB at a peak). Each event
-    # always includes its first and last samples.
+    # (linear interpolation of PNLT and L_A in between then errs by < 0.05 dB at a peak; the divisor is
+    # twice the 5 of session 6 because the stride blend reaches the next coarser stride's error before a
+    # switch). Each event always includes its first and last samples.
     run = np.zeros(keep.shape, dtype=np.int64)       # event number of every kept chunk
     run[obs_s, c_first] = 1
     run = np.cumsum(run.ravel()).reshape(keep.shape) - 1
     p_obs, p_chunk = np.nonzero(keep)
     p_event = run[p_obs, p_chunk]
     ratio = lower[p_obs, p_chunk] / (STRIDE_DIVISOR * np.maximum(step[p_chunk], 1e-3) * samples.dt_s)
-    stride = np.clip(2 ** np.floor(np.log2(np.maximum(ratio, 1.0))), 1, MAX_STRIDE).astype(np.int64)
+    level = np.log2(np.maximum(ratio, 1.0))
+    stride = np.clip(2 ** np.floor(level), 1, MAX_STRIDE).astype(np.int64)
+    # how far the chunk is on its way to the next stride (0 .. 1; 0 at the largest stride)
+    frac = np.where(stride < MAX_STRIDE, level - np.floor(level), 0.0)
     inner = np.minimum(stride, CHUNK)
     aligned = (p_chunk % np.maximum(stride // CHUNK, 1) == 0).astype(np.int64)
     m = np.where(stride <= CHUNK, CHUNK // inner, aligned)
@@ -110,16 +126,19 @@ def _events(samples: FlightSamples, observers_m: np.ndarray, prop: Propagation):
     j = np.arange(len(pair)) - np.repeat(np.cumsum(m) - m, m)
     ev = np.concatenate([p_event[pair], np.arange(len(start)), np.arange(len(start))])
     smp = np.concatenate([p_chunk[pair] * CHUNK + j * inner[pair], start, start + length - 1])
+    n_ends = 2 * len(start)
+    s_of = np.concatenate([stride[pair], np.ones(n_ends, dtype=np.int64)])
+    f_of = np.concatenate([frac[pair], np.zeros(n_ends)])            # an event's ends are never blended
     smp = np.minimum(smp, n_t - 1)
-    order = np.lexsort((smp, ev))
-    ev, smp = ev[order], smp[order]
+    order = np.lexsort((f_of, smp, ev))                            # an end sorts before its duplicate
+    ev, smp, s_of, f_of = ev[order], smp[order], s_of[order], f_of[order]
     fresh = np.ones(len(ev), dtype=bool)
     fresh[1:] = (ev[1:] != ev[:-1]) | (smp[1:] != smp[:-1])
-    ev, smp = ev[fresh], smp[fresh]
+    ev, smp, s_of, f_of = ev[fresh], smp[fresh], s_of[fresh], f_of[fresh]
     offsets = np.searchsorted(ev, np.arange(len(start) + 1))
     finest = np.full(len(start), MAX_STRIDE)
     np.minimum.at(finest, p_event, stride)
-    return obs_s, start, length, smp, offsets, np.minimum(finest, MAX_RECORD_STRIDE)
+    return obs_s, start, length, smp, offsets, np.minimum(finest, MAX_RECORD_STRIDE), s_of, f_of
 
 
 def _groups(count: np.ndarray, record_stride: np.ndarray):
@@ -155,16 +174,16 @@ def observer_metrics(samples: FlightSamples, observers_m: np.ndarray, database: 
         return ObserverMetrics(**out)
     dt = samples.dt_s
     duration = mission_duration_s if mission_duration_s is not None else len(samples.time_s) * dt
-    inverse, spl_u, thrust_u, slope_u = database.blend(samples.airspeed_m_s, samples.flight_path_angle_rad)
-    thrust_db = slope_u[inverse] * np.log10(np.maximum(samples.thrust_N, 1.0) / thrust_u[inverse])[:, None]
-    thrust_db_t = np.ascontiguousarray(thrust_db.T, dtype=np.float32)            # (24, T)
-    table_t = np.ascontiguousarray(spl_u.reshape(-1, N_BANDS).T)                 # (24, n_u nE nA)
-    n_e, n_a = spl_u.shape[1:3]
+    blend = database.blend(samples.airspeed_m_s, samples.flight_path_angle_rad)
+    thrust_db = blend.thrust_correction_db(samples.thrust_N)                     # (T, 24)
+    table_t = np.ascontiguousarray(blend.spl.reshape(-1, N_BANDS).T)             # (24, n_q nE nA)
+    n_e, n_a = blend.spl.shape[1:3]
     rot = samples.ned_to_body()
-    ev_obs, start, length, flat, offsets, record_stride = _events(samples, obs, prop)
+    window_db = prop.window_db + database.directivity_spread_db()
+    ev_obs, start, length, flat, offsets, record_stride, flat_stride, flat_frac = _events(
+        samples, obs, prop, window_db)
     count = np.diff(offsets)
-    alpha = prop.absorption_db_per_m.astype(np.float32)[:, None]
-    a_weight = A_WEIGHT_DB.astype(np.float32)
+    alpha = prop.absorption_db_per_m[:, None]
     r0 = database.reference_radius_m
     histories = []
     for group in _groups(count, record_stride):
@@ -181,29 +200,24 @@ def observer_metrics(samples: FlightSamples, observers_m: np.ndarray, database: 
         elevation = np.arcsin(np.clip(body[..., 2] / r, -1.0, 1.0))
         azimuth = np.arctan2(body[..., 1], body[..., 0])
         e0, a0, a1, we, wa = database.direction_indices(elevation.ravel(), azimuth.ravel())
-        base = (inverse[idx.ravel()] * n_e + e0) * n_a
-        up = base + min(1, n_e - 1) * n_a
-        spec = (np.take(table_t, base + a0, axis=1) * ((1.0 - we) * (1.0 - wa))
-                + np.take(table_t, base + a1, axis=1) * ((1.0 - we) * wa)
-                + np.take(table_t, up + a0, axis=1) * (we * (1.0 - wa))
-                + np.take(table_t, up + a1, axis=1) * (we * wa))                 # (24, M)
-        spec += np.take(thrust_db_t, idx.ravel(), axis=1)
+        spec = _source_spectra(table_t, blend, idx.ravel(), n_e, n_a, e0, a0, a1, we, wa)   # (24, M)
+        spec += thrust_db[idx.ravel()].T
         r_f = r.ravel()
-        spec -= (20.0 * np.log10(r_f / r0)).astype(np.float32)
-        spec -= alpha * (r_f - r0).astype(np.float32)
+        spec -= 20.0 * np.log10(r_f / r0)
+        spec -= alpha * (r_f - r0)
         if prop.ground == "hard":
-            spec += np.float32(PRESSURE_DOUBLING_DB)
+            spec += PRESSURE_DOUBLING_DB
         elif prop.ground == "two_ray":
             horizontal = np.hypot(rel[..., 0], rel[..., 1]).ravel()
             gain = two_ray_gain_db(horizontal, samples.position_m[idx][..., 2].ravel(),
                                    np.repeat(owner[:, 2], width), prop.speed_of_sound_m_s,
                                    prop.flow_resistivity_kPa_s_m2)
-            spec += gain.T.astype(np.float32)
+            spec += gain.T
         spec[:, ~valid.ravel()] = FLOOR_DB
         pnlt = np.maximum(_pnlt(spec, idx.shape), FLOOR_DB)
-        energy = np.zeros(spec.shape[1], dtype=np.float32)
+        energy = np.zeros(spec.shape[1])
         for band in range(N_BANDS):
-            energy += 10.0 ** (np.float32(0.1) * (spec[band] + a_weight[band]))
+            energy += 10.0 ** (0.1 * (spec[band] + A_WEIGHT_DB[band]))
         with np.errstate(divide="ignore"):
             la = np.maximum(10.0 * np.log10(energy), FLOOR_DB)
         pnlt = pnlt.reshape(idx.shape)
@@ -212,10 +226,29 @@ def observer_metrics(samples: FlightSamples, observers_m: np.ndarray, database: 
         # padded samples continue the reception clock so that times stay increasing
         t_last = np.take_along_axis(t_r, (count[group] - 1)[:, None], axis=1)
         t_r = np.where(valid, t_r, t_last + (k[None, :] - count[group][:, None] + 1) * dt)
-        pnlt_u, la_u = _resample(t_r, dt_rec, pnlt, la)
+        where = offsets[group][:, None] + np.minimum(k[None, :], count[group][:, None] - 1)
+        stride_blend = StrideBlend.of(idx, valid, t_r, flat_stride, flat_frac, where)
+        pnlt_u, la_u = _resample(t_r, dt_rec, stride_blend(pnlt), stride_blend(la))
         histories.append((group, pnlt_u, la_u, epnl.slow_response_db(la_u, dt_rec), dt_rec))
     _combine(histories, ev_obs, start, n_o, duration, out)
     return ObserverMetrics(**out)
+
+
+def _source_spectra(table_t, blend, sample, n_e, n_a, e0, a0, a1, we, wa) -> np.ndarray:
+    """(24, M) source spectra at the reference radius: direction-bilinear look-ups in the band-first
+    table of the blended quanta, blended over each sample's four corner quanta (float64)."""
+    spec = np.zeros((N_BANDS, len(sample)))
+    for c in range(4):
+        w = blend.weight[sample, c]
+        if not w.any():
+            continue
+        base = (blend.corner[sample, c] * n_e + e0) * n_a
+        up = base + min(1, n_e - 1) * n_a
+        spec += (np.take(table_t, base + a0, axis=1) * (w * (1.0 - we) * (1.0 - wa))
+                 + np.take(table_t, base + a1, axis=1) * (w * (1.0 - we) * wa)
+                 + np.take(table_t, up + a0, axis=1) * (w * we * (1.0 - wa))
+                 + np.take(table_t, up + a1, axis=1) * (w * we * wa))
+    return spec
 
 
 def _pnlt(spec: np.ndarray, shape) -> np.ndarray:
@@ -290,8 +323,18 @@ def _ten_db_down_sums(histories, ev_obs, start, n_o, peak, threshold_of, integra
         lo = np.where(is_first[sel], first, 0)[:, None]
         hi = np.where(is_last[sel], last, width - 1)[:, None]
         use = (k >= lo) & (k <= hi)
-        np.add.at(total, owner[sel], np.sum(np.where(use, e, 0.0), axis=1) * h[4])
+        weight = np.where(use, 1.0, 0.0)
+        level = threshold_of(h)[sel]
+        thr = (peak[owner[sel]] - 10.0)[:, None]
+        for edge, inner, outer in ((is_first[sel], lo, lo - 1), (is_last[sel], hi, hi + 1)):
+            ok = edge & (outer[:, 0] >= 0) & (outer[:, 0] < width)
+            rows = np.flatnonzero(ok)
+            out_col = outer[rows, 0]
+            weight[rows, out_col] = epnl.ten_db_down_edge_weight(level[rows, inner[rows, 0]],
+                                                                 level[rows, out_col], thr[rows, 0])
+        np.add.at(total, owner[sel], np.sum(weight * e, axis=1) * h[4])
     return total
+
 
 
 def _resample(t_r: np.ndarray, dt: float, *series: np.ndarray):

@@ -35,10 +35,27 @@ from simulators.rotorcraft.units import DEG_TO_RAD, KT_TO_M_S
 FORMAT_TAG = "rotorstudy-hemispheres-1"
 _COLUMNS = ["airspeed_kt", "flight_path_angle_deg", "thrust_N", "elevation_deg", "azimuth_deg"]
 
-# Conditions are quantised before blending (0.05 m/s, 0.02 deg) so that long constant segments share one
-# blended hemisphere; the level change across one quantum is far below 0.01 dB.
-AIRSPEED_QUANTUM_M_S = 0.05
-GAMMA_QUANTUM_RAD = 0.02 * DEG_TO_RAD
+@dataclass(frozen=True)
+class ConditionBlend:
+    """Bilinear blend of the database in (airspeed, flight-path angle) at the samples' exact conditions.
+
+    ``spl`` (n_c, nE, nA, 24), ``thrust_N`` (n_c,), ``slope_db`` (n_c, 24) are the database's conditions
+    (its nodes, flattened airspeed-major); ``corner`` (T, 4) the four nodes around sample k and ``weight``
+    (T, 4) their bilinear weights (rows sum to 1; clamped at the database's edges). Levels are thus
+    continuous (piecewise bilinear) in the conditions: no quantisation, no table per condition."""
+
+    corner: np.ndarray
+    weight: np.ndarray
+    spl: np.ndarray
+    thrust_N: np.ndarray
+    slope_db: np.ndarray
+
+    def thrust_correction_db(self, thrust_N) -> np.ndarray:
+        """(T, 24): sum over corners of w S_b log10(T / T_c) (the thrust correction of each quantum)."""
+        log_t = np.log10(np.maximum(np.asarray(thrust_N, dtype=float), 1.0))
+        ratio = log_t[:, None] - np.log10(self.thrust_N[self.corner])
+        terms = self.slope_db[self.corner] * ratio[..., None]
+        return np.einsum("tc,tcb->tb", self.weight, terms)
 
 
 @dataclass(frozen=True)
@@ -71,38 +88,32 @@ class HemisphereDatabase:
                    reference_radius_m=float(arrays["reference_radius_m"]), source=str(arrays["source"]))
 
     # ---- interpolation ----
-    def blend(self, airspeed_m_s, flight_path_angle_rad) -> tuple[np.ndarray, np.ndarray, np.ndarray,
-                                                                  np.ndarray]:
-        """Blend the database at the (quantised) conditions of the samples.
+    def blend(self, airspeed_m_s, flight_path_angle_rad) -> ConditionBlend:
+        """The four database nodes around each sample's condition and their bilinear weights."""
+        iv, wv = _bracket(self.airspeed_m_s, np.asarray(airspeed_m_s, dtype=float).ravel())
+        ig, wg = _bracket(self.flight_path_angle_rad, np.asarray(flight_path_angle_rad, dtype=float).ravel())
+        n_v, n_g = len(self.airspeed_m_s), len(self.flight_path_angle_rad)
+        jv, jg = np.minimum(iv + 1, n_v - 1), np.minimum(ig + 1, n_g - 1)
+        corner = np.stack([iv * n_g + ig, iv * n_g + jg, jv * n_g + ig, jv * n_g + jg], axis=1)
+        weight = np.stack([(1.0 - wv) * (1.0 - wg), (1.0 - wv) * wg, wv * (1.0 - wg), wv * wg], axis=1)
+        return ConditionBlend(corner, weight, self.spl_db.reshape((n_v * n_g,) + self.spl_db.shape[2:]),
+                              self.thrust_N.reshape(-1), self.thrust_slope_db.reshape(n_v * n_g, N_BANDS))
 
-        Returns (inverse, spl_u, thrust_u, slope_u): ``inverse[k]`` the unique-condition index of
-        sample k, ``spl_u`` (n_u, nE, nA, 24) float32, ``thrust_u`` (n_u,), ``slope_u`` (n_u, 24)."""
-        v = np.round(np.asarray(airspeed_m_s, dtype=float) / AIRSPEED_QUANTUM_M_S) * AIRSPEED_QUANTUM_M_S
-        g = np.round(np.asarray(flight_path_angle_rad, dtype=float) / GAMMA_QUANTUM_RAD) * GAMMA_QUANTUM_RAD
-        keys, inverse = np.unique(np.stack([v, g], axis=-1), axis=0, return_inverse=True)
-        iv, wv = _bracket(self.airspeed_m_s, keys[:, 0])
-        ig, wg = _bracket(self.flight_path_angle_rad, keys[:, 1])
-        spl = np.zeros((len(keys),) + self.spl_db.shape[2:], dtype=np.float32)
-        thrust = np.zeros(len(keys))
-        slope = np.zeros((len(keys), N_BANDS))
-        for dv, dg in ((0, 0), (0, 1), (1, 0), (1, 1)):
-            w = (wv if dv else 1.0 - wv) * (wg if dg else 1.0 - wg)
-            jv = np.minimum(iv + dv, len(self.airspeed_m_s) - 1)
-            jg = np.minimum(ig + dg, len(self.flight_path_angle_rad) - 1)
-            spl += (w[:, None, None, None] * self.spl_db[jv, jg]).astype(np.float32)
-            thrust += w * self.thrust_N[jv, jg]
-            slope += w[:, None] * self.thrust_slope_db[jv, jg]
-        return inverse.ravel(), spl, thrust, slope
+    def directivity_spread_db(self) -> float:
+        """Largest spread (max - min over directions) of the overall band-summed source level over the
+        conditions: a level looked up in one direction exceeds that of another by at most about this."""
+        total = 10.0 * np.log10(np.sum(10.0 ** (0.1 * self.spl_db), axis=-1))
+        return float(np.max(total.max(axis=(2, 3)) - total.min(axis=(2, 3))))
 
     def direction_indices(self, elevation_rad, azimuth_rad):
         """Bilinear corner indices and weights (e0, a0, a1, we, wa) on the direction grid."""
         ne, na = len(self.elevation_rad), len(self.azimuth_rad)
         fe = np.interp(elevation_rad, self.elevation_rad, np.arange(ne, dtype=float))
         e0 = np.minimum(fe.astype(np.int64), max(ne - 2, 0))
-        we = (fe - e0).astype(np.float32)
+        we = fe - e0
         fa = np.mod(azimuth_rad, 2.0 * np.pi) / (2.0 * np.pi / na)
         a0f = np.floor(fa)
-        wa = (fa - a0f).astype(np.float32)
+        wa = fa - a0f
         a0 = a0f.astype(np.int64) % na
         return e0, a0, (a0 + 1) % na, we, wa
 
@@ -110,25 +121,33 @@ class HemisphereDatabase:
         """Source spectra (..., 24) at the reference radius for conditions and directions (broadcast)."""
         args = (airspeed_m_s, flight_path_angle_rad, elevation_rad, azimuth_rad)
         v, g, el, az = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in args))
-        inverse, spl_u, thrust_u, slope_u = self.blend(v.ravel(), g.ravel())
-        out = lookup(spl_u, inverse, *self.direction_indices(el.ravel(), az.ravel()))
+        blend = self.blend(v.ravel(), g.ravel())
+        out = lookup(blend, *self.direction_indices(el.ravel(), az.ravel()))
         if thrust_N is not None:
             t = np.broadcast_to(np.asarray(thrust_N, dtype=float), v.shape).ravel()
-            out = out + slope_u[inverse] * np.log10(np.maximum(t, 1.0) / thrust_u[inverse])[:, None]
+            out = out + blend.thrust_correction_db(t)
         return out.reshape(v.shape + (N_BANDS,))
 
 
-def lookup(spl_u, u, e0, a0, a1, we, wa):
-    """Bilinear direction interpolation of blended hemispheres ``spl_u`` (n_u, nE, nA, 24)."""
-    n_u, ne, na, nb = spl_u.shape
-    flat = spl_u.reshape(-1, nb)
+def lookup(blend: ConditionBlend, e0, a0, a1, we, wa, samples=None) -> np.ndarray:
+    """(M, 24): bilinear direction interpolation of the blended hemispheres, blended over each sample's
+    four corner quanta; ``samples`` (M,) the sample of each direction (default: 0 .. M - 1)."""
+    n_q, ne, na, nb = blend.spl.shape
+    flat = blend.spl.reshape(-1, nb)
+    k = np.arange(len(e0)) if samples is None else np.asarray(samples)
     ne1 = min(1, ne - 1)
-    base = (np.asarray(u) * ne + e0) * na
-    up = base + ne1 * na
-    we = we[..., None]
-    wa = wa[..., None]
-    return ((1.0 - we) * ((1.0 - wa) * flat[base + a0] + wa * flat[base + a1])
-            + we * ((1.0 - wa) * flat[up + a0] + wa * flat[up + a1]))
+    we = np.asarray(we, dtype=float)[..., None]
+    wa = np.asarray(wa, dtype=float)[..., None]
+    out = np.zeros((len(k), nb))
+    for c in range(4):
+        w = blend.weight[k, c]
+        if not w.any():
+            continue
+        base = (blend.corner[k, c] * ne + e0) * na
+        up = base + ne1 * na
+        out += w[:, None] * ((1.0 - we) * ((1.0 - wa) * flat[base + a0] + wa * flat[base + a1])
+                             + we * ((1.0 - wa) * flat[up + a0] + wa * flat[up + a1]))
+    return out
 
 
 def _bracket(grid: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,63 @@
+"""Continuity of the adaptive evaluation stride of :mod:`simulators.rotorcraft.noise.exposure`.
+
+Far from the aircraft an observer's levels are evaluated every s = 2^k samples (k from the distance
+ratio of the sample's chunk) and linearly interpolated in between. A chunk's stride is a step function
+of the geometry; blending each sample that only the finer stride evaluates towards the coarser stride's
+interpolation, in proportion to how far the chunk is on its way to that stride (the fractional part of
+log2 of its ratio), makes the level history continuous in the flight path (issue 12).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class StrideBlend:
+    """Continuity across a change of evaluation stride. A sample j evaluated at stride s whose chunk is a
+    fraction f of the way (in log2 of the distance ratio) to stride 2s, and which the coarser stride would
+    not evaluate (j an odd multiple of s), gets L + f (L_c - L), L_c the linear interpolation (in
+    reception time) between its neighbours j - s and j + s: at f = 1 the history is the one stride 2s
+    gives, so levels do not step when the chunk's stride changes. Coarser samples are blended first and
+    finer ones interpolate between the blended values (the coarser regime's history)."""
+
+    at: tuple            # (rows, columns) of the blended samples
+    lo: tuple            # their neighbours j - s
+    hi: tuple            # and j + s
+    w: np.ndarray        # interpolation weight of the j + s neighbour
+    f: np.ndarray        # blend fraction
+    s: np.ndarray        # stride of the blended sample
+
+    @classmethod
+    def of(cls, idx, valid, t_r, flat_stride, flat_frac, where) -> StrideBlend:
+        s, f = flat_stride[where], flat_frac[where]
+        n_rows, width = idx.shape
+        pad = int(s.max()) + 1
+        key = (np.arange(n_rows)[:, None] * (idx.max() + 2 * pad + 2) + idx + pad).ravel()
+        want = valid & (f > 0.0) & (idx % (2 * s) != 0)
+        rows, cols = np.nonzero(want)
+        pos = []
+        for sign in (-1, 1):
+            target = key[rows * width + cols] + sign * s[rows, cols]
+            p = np.clip(np.searchsorted(key, target), 0, len(key) - 1)
+            ok = (key[p] == target) & valid.ravel()[p]
+            pos.append((p, ok))
+        both = pos[0][1] & pos[1][1]
+        rows, cols = rows[both], cols[both]
+        lo = np.unravel_index(pos[0][0][both], idx.shape)
+        hi = np.unravel_index(pos[1][0][both], idx.shape)
+        span = t_r[hi] - t_r[lo]
+        w = np.clip((t_r[rows, cols] - t_r[lo]) / np.where(span > 0, span, 1.0), 0.0, 1.0)
+        return cls((rows, cols), lo, hi, w, f[rows, cols], s[rows, cols])
+
+    def __call__(self, levels: np.ndarray) -> np.ndarray:
+        out = np.array(levels, dtype=float)
+        for stride in np.unique(self.s)[::-1]:
+            k = self.s == stride
+            at = (self.at[0][k], self.at[1][k])
+            coarse = ((1.0 - self.w[k]) * out[self.lo[0][k], self.lo[1][k]]
+                      + self.w[k] * out[self.hi[0][k], self.hi[1][k]])
+            out[at] = levels[at] + self.f[k] * (coarse - levels[at])
+        return out

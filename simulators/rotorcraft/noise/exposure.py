@@ -21,7 +21,8 @@ time). Spectra are summed in float64 and the database is blended at each sample'
 Continuity in the flight path (issue 12): the evaluation stride is blended across its switches
 (:mod:`stride_blend`), and the records just outside the 10 dB-down points count with the weight
 :func:`epnl.ten_db_down_edge_weight` (the linear interpolation of A36.4.5.5's closest-record rule), so
-EPNL, SEL and LAmax change continuously with the trajectory. What stays discontinuous is the standard's
+EPNL, SEL and LAmax change continuously with the trajectory; the tone correction is applied to every
+record. What stays discontinuous is the standard's
 own: a second PNLT peak rising to PNLTM - 10 moves a 10 dB-down point to it (A36.4.5.5's largest
 duration), the noy table's step at SPL(d) and the tone correction's encircling tests (A36.4.3.1 step 2).
 """
@@ -252,17 +253,10 @@ def _source_spectra(table_t, blend, sample, n_e, n_a, e0, a0, a1, we, wa) -> np.
 
 
 def _pnlt(spec: np.ndarray, shape) -> np.ndarray:
-    """PNLT of band-first spectra (24, rows x width). The tone correction (<= 6 2/3 dB) is evaluated only
-    for records whose PNL is within 17 dB of their event's loudest: records further down cannot reach
-    the 10 dB-down span of PNLTM (their PNLT stays 10 dB below) and keep C = 0."""
-    pnl = pnl_bands_first(spec)
-    rows = pnl.reshape(shape)
-    near = (rows >= rows.max(axis=1, keepdims=True) - 17.0).ravel()
-    if near.all():
-        return pnl + tone_correction_bands_first(spec)
-    out = pnl.copy()
-    out[near] += tone_correction_bands_first(spec[:, near])
-    return out
+    """PNLT of band-first spectra (24, rows x width), the tone correction on every record. (Until issue 12
+    it was skipped for records more than 17 dB below their event's loudest: such records still count
+    between two passes' 10 dB-down points, and their PNLT stepped by C as the line moved.)"""
+    return pnl_bands_first(spec) + tone_correction_bands_first(spec)
 
 
 def _combine(histories, ev_obs, start, n_o, duration, out) -> None:

@@ -77,7 +77,7 @@ def main() -> None:
     if not args.coarse_only:
         sweep(run, "loiter_speed_kt", np.linspace(50.0, 50.02, 21))
         perturbations(run, base)
-    print(f"CPU {time.process_time() - t0:.1f} s")
+    print(f"CPU {time.process_time() - t0:.1f} s (with a noise-database build when the cache is cold)")
 
 
 if __name__ == "__main__":

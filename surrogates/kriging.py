@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from surrogates.kriging_distances import distances_of
 from surrogates.kriging_loo import loo_closed_form
 from surrogates.kriging_predictor import kriging_predictor
 from surrogates.scaling import to_unit
@@ -244,7 +245,7 @@ class KrigingSurface(Surface):
             model = self._model(theta0, hyper_opt, value)
             model.set_training_values(X_unit, y)
             try:
-                with training_threads():  # the same computation wherever it runs (surrogates.threads)
+                with training_threads(), distances_of(model):  # surrogates.threads, .kriging_distances
                     model.train()
                 return model, float(model.options["nugget"])
             except (RuntimeError, np.linalg.LinAlgError, ValueError) as error:

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from surrogates.kriging import KrigingSurface
+from surrogates.kriging_distances import shared_distances
 from surrogates.kriging_starts import fit_searches, searched
 from surrogates.rbf import RBFSurface
 from surrogates.surface import Surface
@@ -242,15 +243,16 @@ class SurfaceSet:
         new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper,
                          share=self.share)
         new.outputs_ = tuple(self.methods)
-        new.surfaces_ = {
-            name: self.surfaces_[name].refit(
-                X,
-                np.asarray(Y[name], dtype=float),
-                keep_hyperparameters=keep_hyperparameters,
-                min_nugget=(min_nugget or {}).get(name),
-            )
-            for name in new.outputs_
-        }
+        with shared_distances():  # the Kriging trainings on the same designs: their distances once
+            new.surfaces_ = {
+                name: self.surfaces_[name].refit(
+                    X,
+                    np.asarray(Y[name], dtype=float),
+                    keep_hyperparameters=keep_hyperparameters,
+                    min_nugget=(min_nugget or {}).get(name),
+                )
+                for name in new.outputs_
+            }
         new.n_features_in_ = X.shape[1]
         return new
 

@@ -51,7 +51,8 @@ def store(tmp_path):
         ctx = StoreContext(campaign)
         ctx.evaluate(np.array([[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]]), step="doe")
         items = [(f"kp{i}", {"a": 0.7 + 0.1 * i, "b": 0.1}, {"a": 0.7 + 0.1 * i, "b": 0.1}) for i in range(3)]
-        campaign.request("doe", items)                     # kp0 stays pending, kp1 failed, kp2 infeasible
+        items.append(("k0.200-0.900", {"a": 0.2, "b": 0.9}, {"a": 0.2, "b": 0.9}))
+        campaign.request("doe", items)   # kp0, k0.200-0.900 stay pending, kp1 failed, kp2 infeasible
         campaign.finish("kp1", status="failed", outputs=None, error="boom")
         campaign.finish("kp2", status="infeasible", outputs={"y": 1.0})
         yield ctx
@@ -83,12 +84,11 @@ def test_kept_rows_equal_the_store_after_every_kind_of_simulation(store):
 
     rc.evaluate(np.array([[0.7, 0.1]]), step="opt")      # k0.700-0.100 is not kp0: a new key
     same_as_store(rc, inner)
-    # the step simulates the design doe left pending (same key): doe's row is now ok
-    inner.campaign.request("doe", [("k0.200-0.900", {"a": 0.2, "b": 0.9}, {"a": 0.2, "b": 0.9})])
-    rc._kept.pop("doe", None)                            # a row added outside the context: read anew
-    assert rc.records(status="pending", step="doe")[-1].key == "k0.200-0.900"
+    # the step simulates a design doe left pending (same key): doe's row is now ok
+    assert [r.key for r in rc.records(status="pending", step="doe")] == ["kp0", "k0.200-0.900"]
     rc.evaluate(np.array([[0.2, 0.9]]), step="opt")
-    assert rc.records(status="pending", step="doe")[-1].key == "kp0"
+    assert [r.key for r in rc.records(status="pending", step="doe")] == ["kp0"]
+    assert rc.records(status="ok", step="doe")[-1].outputs["y"] == pytest.approx(2.0)
     same_as_store(rc, inner)
     rc.evaluate(np.array([[0.25, 0.25]]), step="doe")    # a row added to another step through the context
     assert rc.records(step="doe")[-1].key == "k0.250-0.250"

@@ -43,9 +43,9 @@ def cpu_ms(function, repeat: int) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("study")
+    parser.add_argument("--repeat", type=int, default=5, help="calls per measured figure")
     parser.add_argument("--results", required=True)
     parser.add_argument("--step", default="rsm")
-    parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     study = load_study(args.study)
     with Context(study, args.results, RunOptions(jobs=1, quiet=True, progress=False)) as ctx:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from workflows.search.proximal import Proximal, box_half_width
 from workflows.search.sae import SAE
 from workflows.search.surface_problem import OutputConstraint
 from workflows.search.tie_break import PolishResult, TieBreak, global_polish_on_surfaces
@@ -48,7 +49,9 @@ class LexicographicGoal:
     whenever their error there has the wrong sign, so the search keeps that far inside it (an inner
     approximation of the constraint by the surfaces' accepted error); ``tolerance``: the tolerance
     of the limit (objective units; 0: no design above the limit is promising); ``band``: how many
-    tolerances above the limit a design may be and still be promising (module docstring)."""
+    tolerances above the limit a design may be and still be promising (module docstring);
+    ``agreement_pct``: the trust region's agreement threshold (``max_error_pct``), the weight of the
+    least-change term of a trust-region step (:meth:`proximal_weight`; 0: none)."""
 
     objective: str
     sense: str
@@ -60,6 +63,7 @@ class LexicographicGoal:
     margin_pct: float = 0.0
     tolerance: float = 0.0
     band: float = 1.0
+    agreement_pct: float = 0.0
 
     def _signed(self, value: float, sense: str) -> float:
         return -value if sense == "maximise" else value
@@ -119,6 +123,13 @@ class LexicographicGoal:
         return max_error_pct / 100.0 * float(sum(abs(sim[n]) / sc for n, sc in zip(self.tie.outputs,
                                                                                    self.scales, strict=True)))
 
+    def proximal_weight(self, simulated: Mapping[str, float]) -> float:
+        """The least-change term's weight at a centre of these simulated outputs: ``agreement_pct``
+        of its tie-break sum's magnitude, what the trust region counts as agreement (:meth:`agree_tol`
+        at a centre within the limit; the same figure at one above it)."""
+        return self.agreement_pct / 100.0 * float(sum(abs(simulated[n]) / sc for n, sc in
+                                                      zip(self.tie.outputs, self.scales, strict=True)))
+
     def predicted_merit(self, surfaces, x: np.ndarray) -> float:
         pred = {k: float(v[0]) for k, v in surfaces.predict(np.asarray(x, float)[None]).items()}
         return self.tie_sum(pred)
@@ -142,14 +153,19 @@ class LexicographicGoal:
         return RESTORATION_OFFSET + excess / self.tolerance
 
     def search(self, surfaces, box: tuple[np.ndarray, np.ndarray], centre: Mapping,
-               x_centre: np.ndarray, seed_offset: int = 0) -> tuple[PolishResult, np.ndarray]:
+               x_centre: np.ndarray, seed_offset: int = 0, least_change: bool = False
+               ) -> tuple[PolishResult, np.ndarray]:
         """The surfaces' lexicographic candidate in ``box`` from the simulated ``centre`` (global in
-        the box; the SAE seeded with ``seed_offset``)."""
+        the box; the SAE seeded with ``seed_offset``); ``least_change``: a trust region's step, whose
+        merit adds the least-change term about the centre (:mod:`workflows.search.proximal`, weight
+        :meth:`proximal_weight`, the box's half-widths)."""
         scale = float(np.ptp(surfaces.surfaces_[self.objective].y_)) or 1.0
         slack = self.search_slack(centre["simulated"])
         slack = slack if slack < 0 else max(slack, 1e-9 * scale)   # < 0: restore the limit
         x0 = np.clip(np.asarray(x_centre, float), box[0], box[1])
         sae = self.sae(seed_offset) if self.sae is not None else SAE(seed=1 + seed_offset)
+        weight = self.proximal_weight(centre["simulated"]) if least_change else 0.0
+        prox = Proximal(x0, box_half_width(box[0], box[1], x0), weight) if weight > 0 else None
         res = global_polish_on_surfaces(surfaces, box[0], box[1], self.objective, self.sense, self.tie,
-                                        self.constraints, x0, slack, sae)
+                                        self.constraints, x0, slack, sae, prox)
         return res, res.x_after

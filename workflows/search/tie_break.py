@@ -14,6 +14,7 @@ import numpy as np
 from workflows.search.hybrid import hybrid_minimize
 from workflows.search.lexicographic import lexicographic_polish
 from workflows.search.problem import Problem
+from workflows.search.proximal import Proximal, with_proximal
 from workflows.search.sae import SAE
 from workflows.search.surface_problem import OutputConstraint, surface_problem
 
@@ -78,15 +79,25 @@ def training_range(surfaces, name: str) -> float:
     return float(np.ptp(surfaces.surfaces_[name].y_)) or 1.0
 
 
-def polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
-                       constraints: Sequence[OutputConstraint], x0: np.ndarray,
-                       tol: float | None = None) -> PolishResult:
-    """The lexicographic polish of ``x0`` (the optimum of ``objective``) on ``surfaces``: the tie-break
-    sum minimised with the objective within ``tol`` (objective units; default ``SEARCH_POLISH_PCT``
-    percent of its training range) of its value at ``x0``."""
+def _tie_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
+                  constraints: Sequence[OutputConstraint], proximal: Proximal | None):
+    """The (objective, tie-break outputs[, proximal term]) problem on ``surfaces`` and its scales."""
     names = [objective, *tie.outputs]
     problem = surface_problem(surfaces, lower, upper, names, [sense, *tie.senses], constraints)
     scale = np.array([training_range(surfaces, n) for n in names])
+    if proximal is None:
+        return problem, scale
+    return with_proximal(problem, proximal), np.append(scale, 1.0)
+
+
+def polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
+                       constraints: Sequence[OutputConstraint], x0: np.ndarray,
+                       tol: float | None = None, proximal: Proximal | None = None) -> PolishResult:
+    """The lexicographic polish of ``x0`` (the optimum of ``objective``) on ``surfaces``: the tie-break
+    sum (plus ``proximal``'s least-change term, :mod:`workflows.search.proximal`, where given)
+    minimised with the objective within ``tol`` (objective units; default ``SEARCH_POLISH_PCT``
+    percent of its training range) of its value at ``x0``."""
+    problem, scale = _tie_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, proximal)
     tol = SEARCH_POLISH_PCT / 100.0 * scale[0] if tol is None else float(tol)
     res = lexicographic_polish(problem, 0, x0, tol_abs=tol, scale=scale, back=False)
     return PolishResult(np.asarray(x0, float), res.x, float(tol),
@@ -114,7 +125,7 @@ def tie_problem(problem: Problem, scale: np.ndarray, limit: float) -> Problem:
 
 def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
                               constraints: Sequence[OutputConstraint], x0: np.ndarray, tol: float,
-                              sae: SAE) -> PolishResult:
+                              sae: SAE, proximal: Proximal | None = None) -> PolishResult:
     """The lexicographic candidate searched over the whole box: ``min sum of the tie-break outputs
     (each / its training range) s.t. objective <= its value at x0 + tol`` (and the study's
     constraints) by the hybrid SAE + SLSQP search (thesis section 7.3), with ``x0`` in SAE's first
@@ -122,10 +133,10 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
     with the lower tie-break sum among those within the limit on the surfaces wins (the local one on
     ties). The local polish alone stays in the valley of ``x0``; the lexicographic optimum may lie in
     another basin of the objective within the tolerance (police: the EPNL minimum flies the loiter at
-    40-50 kt, the designs within its tolerance that burn the least fuel at 80 kt)."""
-    names = [objective, *tie.outputs]
-    problem = surface_problem(surfaces, lower, upper, names, [sense, *tie.senses], constraints)
-    scale = np.array([training_range(surfaces, n) for n in names])
+    40-50 kt, the designs within its tolerance that burn the least fuel at 80 kt). ``proximal``: a
+    least-change term added to the tie-break sum of both searches (a trust region's box:
+    :mod:`workflows.search.proximal`)."""
+    problem, scale = _tie_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, proximal)
     x0 = np.asarray(x0, float)
     # the limit less 1e-4 of the tolerance, for both polishes: SLSQP ends on the constraint to its
     # own tolerance (with analytic gradients exactly on it), and a design a hair above the limit
@@ -136,7 +147,8 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
 
     lex = tie_problem(problem, scale, limit)
     tie_sum, cons = lex.objectives, lex.constraints
-    local = (polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner)
+    local = (polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner,
+                                proximal=proximal)
              if inner > 0 else PolishResult(x0, x0, float(tol), None, ()))
     found = hybrid_minimize(lex, sae=sae, x0=x0)
 

@@ -33,7 +33,13 @@ class TrustRegionSettings:
     ``trust_radius``: the first box half-width (unit cube); ``interior``: converged only when the
     candidate is inside the box (its step below 0.9 of the radius): a candidate on the box's edge
     was stopped by the box, not by the optimum (the lexicographic stage, whose optimum may lie far
-    along a valley of the objective)."""
+    along a valley of the objective); ``infill_on_failure``: the infill designs are simulated in the
+    first round and after a round whose candidate was rejected or poorly predicted (ratio below
+    0.25) only, not after a well-predicted successful step: the model-improvement step of
+    derivative-free trust regions, taken when an iteration fails, not when the model has just
+    predicted a gain it delivered (Conn, Scheinberg & Vicente, "Introduction to Derivative-Free
+    Optimization", SIAM 2009, Algorithm 10.1, steps 4-5). Along a long valley (the lexicographic
+    stage's) each successful round then costs one simulation instead of ``infill + 1``."""
 
     max_error_pct: float = 0.5
     budget: int = 20
@@ -41,6 +47,7 @@ class TrustRegionSettings:
     radius: float = 0.05
     trust_radius: float = 0.2
     interior: bool = False
+    infill_on_failure: bool = False
 
 
 @dataclass(frozen=True)
@@ -109,13 +116,15 @@ def trust_region(iterations: MutableSequence[dict], hooks: TrustRegionHooks, set
     last = iterations[-1]
     if accept_first and agrees(last, c) and last["refinement_error_pct"] <= s.max_error_pct:
         return TrustRegionResult(used, True, len(iterations) - 1, res)
+    improve = True   # simulate the infill designs this round (``infill_on_failure``)
     while True:
         if used >= s.budget or radius < 1e-3:
             if centre is None:  # no candidate beat the outside centre: report the best candidate
                 centre = min(range(len(iterations)), key=lambda i: hooks.merit(iterations[i]))
             return TrustRegionResult(used, False, centre, res)
         xc = hooks.centre_x(c)
-        used += hooks.infill(xc, min(s.radius, radius), min(s.infill, s.budget - used - 1))
+        if improve or not s.infill_on_failure:
+            used += hooks.infill(xc, min(s.radius, radius), min(s.infill, s.budget - used - 1))
         surfaces = hooks.refit()
         uc = hooks.to_unit(xc)
         box = (hooks.from_unit(np.clip(uc - radius, 0.0, 1.0)),
@@ -138,6 +147,7 @@ def trust_region(iterations: MutableSequence[dict], hooks: TrustRegionHooks, set
                   f"(centre {hooks.merit(c):.6g}; gain predicted {predicted_gain:.4g}, simulated "
                   f"{actual_gain:.4g}), {'accepted' if accepted else 'rejected'}, criterion "
                   f"{it['refinement_error_pct']:.3g} %")
+        improve = not accepted or ratio < 0.25
         if ratio < 0.25:
             radius *= 0.5
         elif ratio > 0.75 and step >= 0.9 * radius:

@@ -75,7 +75,7 @@ class OptimiseStep(Step):
     lexicographic optimum (tie-break), verified too."""
 
     kind = "optimise"
-    version = "10"  # 10: the restoration ratio on the predicted excess; 9: promising designs above it
+    version = "11"  # 11: least-change polish steps, infill after failures; 10: restoration ratio
     upstream = ("search.surrogate",)
     artifact_shape = {"iterations": list, "search": dict, "history": dict}
     options_schema = OptimiseSchema
@@ -220,8 +220,11 @@ class OptimiseStep(Step):
         )
 
     def _settings(self, budget: int, interior: bool = False) -> TrustRegionSettings:
+        """The trust regions' settings; ``interior``: the lexicographic stage's (converged only inside
+        the box; infill only after a failed round: :class:`TrustRegionSettings`)."""
         r = self.options.refine
-        return TrustRegionSettings(r.max_error_pct, budget, r.infill, r.radius, r.trust_radius, interior)
+        return TrustRegionSettings(r.max_error_pct, budget, r.infill, r.radius, r.trust_radius, interior,
+                                   infill_on_failure=interior)
 
     def _start_iteration(self, ctx: StepContext, surfaces, start: Candidate) -> dict[str, Any]:
         """A visible simulated design as a verified iteration (its simulation comes from the campaign

@@ -31,7 +31,7 @@ def polish_goal(step, surfaces, limit: float, tolerance: float) -> Lexicographic
     return LexicographicGoal(o.objective, o.sense, o.tie_break, o.search.constraints, limit,
                              tuple(training_range(surfaces, n) for n in o.tie_break.outputs),
                              o.search.sae, o.refine.limit_margin_pct if o.refine else 0.0,
-                             tolerance=tolerance)
+                             tolerance=tolerance, agreement_pct=o.refine.max_error_pct if o.refine else 0.0)
 
 
 def lexicographic_stage(step, ctx, surfaces, iterations, optimum: int) -> dict[str, Any]:
@@ -58,7 +58,8 @@ def lexicographic_stage(step, ctx, surfaces, iterations, optimum: int) -> dict[s
     bar = ctx.progress(None, f"{step.name}:polish", unit="sim")
     hooks = step._hooks(
         ctx, surfaces,
-        lambda s, box, offset, c: goal.search(s, box, c, space.as_vector(c["design"]), offset),
+        lambda s, box, offset, c: goal.search(s, box, c, space.as_vector(c["design"]), offset,
+                                              least_change=True),
         goal.restoration_merit, goal.predicted_merit, lambda c: goal.agree_tol(c, o.refine.max_error_pct),
         bar, goal.predicted_restoration)
     unit = unit_of(ctx)

@@ -20,6 +20,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.exact_surfaces import ExactSet
 from tests.one_line_errors import run_fails_with
 from tests.study_texts import python_adapter, study_text
 from workflows.pipeline import RunOptions, run_pipeline
@@ -27,25 +28,6 @@ from workflows.search.multi_start import Candidate, distinct_starts
 from workflows.search.sae import SAE
 from workflows.search.tie_break import TieBreak, global_polish_on_surfaces
 from workflows.study import load_study
-
-
-class Exact:
-    """An analytic 'surface' (the functions themselves): what the polish sees on perfect surfaces."""
-
-    def __init__(self, fn, X):
-        self.fn, self.y_ = fn, fn(X)
-
-    def predict(self, X):
-        return self.fn(np.atleast_2d(X))
-
-
-class ExactSet:
-    def __init__(self, **fns):
-        X = np.random.default_rng(0).random((64, 2))
-        self.surfaces_ = {k: Exact(fn, X) for k, fn in fns.items()}
-
-    def predict_matrix(self, X, names):
-        return np.column_stack([self.surfaces_[n].predict(X) for n in names])
 
 
 def two_basins():

@@ -21,6 +21,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from tests.study_texts import python_adapter, study_text
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
@@ -38,24 +39,13 @@ def evaluate(x):
     return {{"f": f, "g": g}}
 """
 
-VARIABLES = "\n".join(f"  {n}: {{bounds: [0, 1], baseline: 0.5}}" for n in NAMES)
-
-STUDY = f"""\
-name: valley
-adapter:
-  name: python
-  config: {{function: "valley_model:evaluate", inputs: [{", ".join(NAMES)}], outputs: [f, g]}}
-variables:
-{VARIABLES}
-outputs:
-  f: {{sense: minimise}}
-  g: {{sense: minimise}}
-pipeline:
-  - {{name: doe, step: doe, samples: 40, seed: 3}}
-  - {{name: rsm, step: surrogate, data: doe, method: rbf}}
-  - {{name: f_opt, step: optimise, surrogate: rsm, objective: f, tie_break: [g], tie_tol: 0.2,
-     refine: {{budget: 10, polish_budget: 15}}}}
-"""
+STUDY = study_text("valley", python_adapter("valley_model:evaluate", NAMES, ["f", "g"]),
+                   dict.fromkeys(NAMES, 0.5), outputs={"f": "minimise", "g": "minimise"}, pipeline="""\
+  - {name: doe, step: doe, samples: 40, seed: 3}
+  - {name: rsm, step: surrogate, data: doe, method: rbf}
+  - {name: f_opt, step: optimise, surrogate: rsm, objective: f, tie_break: [g], tie_tol: 0.2,
+     refine: {budget: 10, polish_budget: 15}}
+""")
 
 
 def ripples(design) -> float:

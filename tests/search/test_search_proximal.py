@@ -13,27 +13,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from tests.exact_surfaces import ExactSet
 from workflows.search.lexicographic_trust import LexicographicGoal
 from workflows.search.problem import Problem
 from workflows.search.proximal import Proximal, box_half_width, with_proximal
 from workflows.search.tie_break import TieBreak
-
-
-class Exact:
-    def __init__(self, fn, X):
-        self.fn, self.y_ = fn, fn(X)
-
-    def predict(self, X):
-        return self.fn(np.atleast_2d(X))
-
-
-class ExactSet:
-    def __init__(self, **fns):
-        X = np.random.default_rng(0).random((64, 6))
-        self.surfaces_ = {k: Exact(fn, X) for k, fn in fns.items()}
-
-    def predict_matrix(self, X, names):
-        return np.column_stack([self.surfaces_[n].predict(X) for n in names])
 
 
 def f_of(X):
@@ -45,7 +29,7 @@ def g_of(X):
 
 
 def test_the_least_change_step_keeps_the_flat_variables_at_the_centre():
-    s = ExactSet(f=f_of, g=g_of)
+    s = ExactSet(6, f=f_of, g=g_of)
     c = np.array([0.3, 0.2, 0.5, 0.5, 0.5, 0.5])
     sim = {"f": float(f_of(c[None])[0]), "g": float(g_of(c[None])[0])}
     goal = LexicographicGoal("f", "minimise", TieBreak(("g",), ("minimise",)), (), sim["f"] + 0.005,

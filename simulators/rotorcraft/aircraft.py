@@ -152,6 +152,7 @@ class Level3Options:
     sections: str = "quasi_steady"  # or "leishman_beddoes" (constants of ``aerofoil``)
     aerofoil: str | None = None
     hub_moments: str = "force_summation"  # elastic modes: Eqs. 4.27-4.29, or "root_curvature" (EI w'')
+    precone_deg: float = 0.0      # hub pre-cone (thesis Eq. 4.6b)
 
 
 @dataclass(frozen=True)

@@ -189,7 +189,8 @@ class RotorLevel3(Schema):
     (``radial_stations``, Gauss points as level 1's grid) and march steps per revolution; ``lag_modes``
     elastic lag modes with ``lag_damping_ratio``; ``inflow`` uniform momentum or the Peters-He wake
     (harmonics 0..``peters_he_harmonics``, radial powers up to ``peters_he_max_power``); ``sections``
-    quasi-steady (level 1's) or Leishman-Beddoes with the constants of ``aerofoil``."""
+    quasi-steady (level 1's) or Leishman-Beddoes with the constants of ``aerofoil``; ``precone_deg`` the
+    hub's pre-cone (flap deflections measured from the coned axis)."""
 
     flap_modes: integer(0, 10) = 0
     radial_stations: integer(6, 40) = 12
@@ -202,6 +203,7 @@ class RotorLevel3(Schema):
     sections: Literal["quasi_steady", "leishman_beddoes"] = "quasi_steady"
     aerofoil: NonEmptyText | None = None               # studies/aerofoils/<name>.yaml (LB constants)
     hub_moments: Literal["force_summation", "root_curvature"] = "force_summation"  # elastic modes
+    precone_deg: real(-5.0, 10.0) = 0.0                # pre-cone of the hub (thesis Eq. 4.6b)
 
     @model_validator(mode="after")
     def _aerofoil_for_lb(self):

@@ -41,10 +41,11 @@ class RootLoads:
 
 
 def root_loads(blade, solution, q, qddot, applied_N_m, rotor_speed_rad_s: float,
-               n_points: int = 64) -> RootLoads:
+               n_points: int = 64, precone_rad: float = 0.0) -> RootLoads:
     """Root loads of the flap direction for instants ``q, qddot`` (steps x n_modes of ``solution``) and
     applied loads ``applied_N_m`` (steps x n_points at the Gauss points returned by
-    :func:`gauss_points`, or a callable of the radii in metres)."""
+    :func:`gauss_points`, or a callable of the radii in metres); a pre-cone ``precone_rad`` raises the
+    element above the root by ``beta_p (r - eR)`` besides its deflection (the centrifugal moment)."""
     r, wq = gauss_points(blade, n_points)
     root = blade.root_radius_m("flap")
     q, qddot = np.atleast_2d(q), np.atleast_2d(qddot)
@@ -57,7 +58,8 @@ def root_loads(blade, solution, q, qddot, applied_N_m, rotor_speed_rad_s: float,
     support = blade.hub("flap")
     if support.support == "hingeless":
         defl_root = q @ solution.mode_shapes(np.array([root]))[:n, 0]
-        centrifugal = m * rotor_speed_rad_s**2 * r * (q @ shapes - defl_root[:, None])
+        height = q @ shapes - defl_root[:, None] + precone_rad * (r - root)
+        centrifugal = m * rotor_speed_rad_s**2 * r * height
         moment = (load * (r - root) - centrifugal) @ wq
     elif support.support == "spring-hinged":
         slope = solution.mode_shapes(np.array([root]), derivative=1)[:n, 0]
@@ -76,10 +78,10 @@ def gauss_points(blade, n_points: int = 64) -> tuple[np.ndarray, np.ndarray]:
 
 def march_hub_moments(blade, solution, n_modes: int, result, r_stations, root_cutout: float,
                       n_blades: int, rotor_speed_rad_s: float,
-                      hub_rates=(0.0, 0.0)) -> tuple[float, float, RootLoads]:
+                      hub_rates=(0.0, 0.0), precone_rad: float = 0.0) -> tuple[float, float, RootLoads]:
     """Revolution-mean hub roll and pitch moments (N m, shaft axes) by force summation from blade 0's
     last revolution of a :class:`~.rotor_march.MarchResult` (element normal forces at ``r_stations``,
-    r/R) with the march's steady hub rates ``(p, q)`` (rad/s), and blade 0's root loads."""
+    r/R) with the march's steady hub rates ``(p, q)`` (rad/s) and pre-cone, and blade 0's root loads."""
     q = result.q_blade0[:, :n_modes]
     qdd = periodic_acceleration(q, rotor_speed_rad_s)
     r, _ = gauss_points(blade)
@@ -96,7 +98,7 @@ def march_hub_moments(blade, solution, n_modes: int, result, r_stations, root_cu
         psi0 = result.psi[:, None]
         applied = applied + (2.0 * rotor_speed_rad_s * blade.mass_per_length_kg_m(r)[None, :] * r[None, :]
                              * (p * np.cos(psi0) - q_rate * np.sin(psi0)))
-    loads = root_loads(blade, solution, q, qdd, applied, rotor_speed_rad_s)
+    loads = root_loads(blade, solution, q, qdd, applied, rotor_speed_rad_s, precone_rad=precone_rad)
     psi = result.psi
     m_b = loads.hub_moment_N_m
     return (float(-n_blades * np.mean(m_b * np.sin(psi))), float(-n_blades * np.mean(m_b * np.cos(psi))),

@@ -103,7 +103,7 @@ def _aerodynamic_blade_loads(model, result) -> np.ndarray:
     nf = model.n_flap
     q = result.q_blade0
     f_z, f_x = result.f_z_blade0, result.f_x_blade0
-    radial = -(q[:, :nf] @ model.modes.slope) * f_z
+    radial = -(q[:, :nf] @ model.modes.slope + model.precone_rad) * f_z
     if model.lag_modes is not None:
         radial = radial - (q[:, nf:] @ model.lag_modes.slope) * f_x
     return np.stack([radial @ dr, -(f_x @ dr), f_z @ dr], axis=1)

@@ -78,7 +78,8 @@ class MarchResult:
     (max change of q between the last two revolutions, relative) and, for Leishman-Beddoes sections,
     where leading-edge vortices are being shed over the last revolution (``vortex_shedding``: steps x
     blades x stations, True where the vortex time runs); ``q_blade0`` the modal coordinates of blade 0
-    at every step of the last revolution (steps x modes), e.g. for bending moments."""
+    at every step of the last revolution (steps x modes), e.g. for bending moments. ``tip_flap_rad`` is
+    measured from the pre-coned axis, ``beta0_rad`` (coning) from the hub plane."""
 
     thrust_N: float
     force_x_N: float
@@ -116,6 +117,7 @@ class RotorModel:
     wake: object = None  # the Peters-He model the free-flight trim couples (None: uniform momentum)
     hub_moments: object = None  # result -> (roll, pitch) N m by force summation (None: root moments)
     coriolis: object = None  # flap-lag Coriolis coupling (:mod:`.coriolis_coupling`; lag modes only)
+    precone_rad: float = 0.0  # pre-cone beta_p (Eq. 4.6b): flap deflections measured from the coned axis
 
     @property
     def n_flap(self) -> int:
@@ -150,7 +152,7 @@ class RotorModel:
         cp, sp = np.cos(psi_b)[:, None], np.sin(psi_b)[:, None]
         nf = self.n_flap
         w_dot = qdot[:, :nf] @ self.modes.shape_m
-        slope = q[:, :nf] @ self.modes.slope
+        slope = q[:, :nf] @ self.modes.slope + self.precone_rad  # the element's slope to the hub plane
         # lag deflection v positive aft (against rotation): the element moves forward at -v_dot
         v_dot = 0.0 if self.lag_modes is None else qdot[:, nf:] @ self.lag_modes.shape_m
         theta = (controls.theta0_rad + rot.twist_rad * (r - 0.75) + controls.theta1c_rad * cp
@@ -201,8 +203,25 @@ def hub_rate_forces(model: RotorModel, flow: WindTunnelCondition, psi_b) -> np.n
     return out
 
 
+def precone_forces(model: RotorModel) -> np.ndarray | float:
+    """Generalised forces of the pre-cone (n_modes, or 0.0): the centrifugal force ``m Omega^2 r`` of
+    an element coned up by ``beta_p`` has the component ``-m Omega^2 r beta_p`` normal to the coned axis
+    (first order, as the march's small-deflection kinematics; Johnson 1980 s. 9.2, Bramwell 2001 s. 9.4), so
+    ``Q_i = -Omega^2 beta_p int m r X_i dr`` on the flap modes; the spring or root is unloaded at the
+    pre-cone. Rigid spring blade: the coning from the hub plane is ``(M + (nu^2 - 1) beta_p) / nu^2`` and
+    the root moment is relieved by ``I Omega^2 (nu^2 - 1) beta_p / nu^2``."""
+    if model.precone_rad == 0.0:
+        return 0.0
+    if model.modes.first_moment is None:
+        raise ValueError("a pre-cone needs the flap modes' first moments int m r X dr")
+    out = np.zeros(model.n_modes)
+    out[:model.n_flap] = -model.rotor.omega_rad_s**2 * model.precone_rad * model.modes.first_moment
+    return out
+
+
 def _forces(model: RotorModel, flow, f_z, f_x, q, qdot, psi_b):
-    return model.generalised_forces(f_z, f_x, q, qdot) + hub_rate_forces(model, flow, psi_b)
+    return (model.generalised_forces(f_z, f_x, q, qdot) + hub_rate_forces(model, flow, psi_b)
+            + precone_forces(model))
 
 
 def rotor_model(rotor: MainRotor, modes: FlapModes, r, weight, lifting, sections=None,
@@ -270,7 +289,8 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
         f_z, f_x, slope, sec = model.element_loads(q, v, psi + offsets, controls, flow, lam, sec, dt)
         if not np.any(q):  # fresh start: modes at their static response to the first loads
             w2 = model.frequencies_rad_s**2
-            q = np.where(w2 > 0, model.generalised_forces(f_z, f_x) / np.where(w2 > 0, w2, 1.0), 0.0)
+            q = np.where(w2 > 0, (model.generalised_forces(f_z, f_x) + precone_forces(model))
+                         / np.where(w2 > 0, w2, 1.0), 0.0)
             f_z, f_x, slope, sec = model.element_loads(q, v, psi + offsets, controls, flow, lam, None, dt)
     else:
         f_z, f_x, slope = state.element_forces
@@ -320,7 +340,7 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
         periodicity = max(periodicity, abs(lam_state[0] - lam_start[0]) / max(abs(lam_state[0]), 1e-12))
     beta = model.modes.tip_flap_angle(last[:, 0, :model.n_flap], rot.radius_m)
     ang = np.mod(psis, 2 * np.pi)
-    b0 = float(beta.mean())
+    b0 = float(beta.mean()) + model.precone_rad  # coning from the hub plane
     b1c = float(2 * np.mean(beta * np.cos(ang)))
     b1s = float(2 * np.mean(beta * np.sin(ang)))
     end = MarchState(q, v, hist, float(np.mod(psi, 2 * np.pi)), lam_state, sec, (f_z, f_x, slope))

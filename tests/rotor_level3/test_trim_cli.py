@@ -58,7 +58,8 @@ def test_level3_json_matches_level1_and_adds_flap_harmonics(tmp_path):
         assert b[key] == pytest.approx(a[key], abs=0.2), key
     assert {"flap_2c_deg", "flap_2s_deg", "flap_3c_deg", "flap_3s_deg", "periodicity"} <= set(b)
     assert b["periodicity"] < 1e-5
-    hub = ("hub_h_force_N", "hub_y_force_N", "hub_force_x_N", "hub_force_y_N", "hub_vibratory_z_N")
+    hub = ("hub_h_force_N", "hub_y_force_N", "hub_force_x_N", "hub_force_y_N", "hub_vibratory_z_N",
+           "hub_vibratory_roll_N_m", "hub_vibratory_pitch_N_m")
     assert all(np.isfinite(b[k]) for k in hub)
     assert abs(b["hub_h_force_N"]) < 0.1 * b["main_rotor_thrust_N"]  # an in-plane force, not the thrust
 

@@ -1,8 +1,11 @@
 """The hub-force outputs of a level-3 free-flight trim (``study trim --rotor level3``): the force
 summation of the blade loads of :mod:`.hub_forces` (Goulos 2012 Eqs. 4.24a-4.26, 4.30a) on the trimmed
 march: mean H and Y forces in hub-wind axes, mean in-plane forces in shaft axes (x forward, y
-starboard) and the ``N_b``/rev vibratory amplitudes, all in N. The d'Alembert loads are those of the
-elastic flap (and lag) modes, or of the rigid flap mode's uniform blade (then without lag inertia).
+starboard) and the ``N_b``/rev vibratory amplitudes, all in N; the ``N_b``/rev amplitudes of the hub
+roll and pitch moments (N m, shaft axes, :mod:`.hub_moment_harmonics`: blade 0's moment about the hub
+centre by force summation for elastic modes, by the rigid blade's exact hinge loads for the rigid
+mode). The d'Alembert loads are those of the elastic flap (and lag) modes, or of the rigid flap mode's
+uniform blade (then without lag inertia).
 Kept apart from :mod:`.trim_outputs` so that the performance decks' source fingerprint (which lists that
 module) does not change with a report-only output."""
 
@@ -16,10 +19,12 @@ from simulators.rotorcraft.rotor.level1 import trim as level1
 from .aircraft_rotor import AircraftRotor
 from .free_flight_balance import body_flow
 from .free_flight_trim import FreeFlightSolution
+from .hub_force_summation import march_hub_moments
 from .hub_forces import elastic_blade_inertia, hub_forces, rigid_blade_inertia
+from .hub_moment_harmonics import harmonic_amplitude, hub_moment_history, rigid_blade_moment
 
 KEYS = ("hub_h_force_N", "hub_y_force_N", "hub_force_x_N", "hub_force_y_N", "hub_vibratory_x_N",
-        "hub_vibratory_y_N", "hub_vibratory_z_N")
+        "hub_vibratory_y_N", "hub_vibratory_z_N", "hub_vibratory_roll_N_m", "hub_vibratory_pitch_N_m")
 
 
 def hub_force_outputs(aircraft: Aircraft, rotor: AircraftRotor, sol: FreeFlightSolution,
@@ -37,6 +42,24 @@ def hub_force_outputs(aircraft: Aircraft, rotor: AircraftRotor, sol: FreeFlightS
                                         n_lag)
     else:
         inertia = rigid_blade_inertia(aircraft.main_rotor)
-    hub = hub_forces(model, sol.evaluation.result, flow.mu_x, flow.mu_y, inertia)
-    values = (hub.h_force_N, hub.y_force_N, *hub.mean_N[:2], *hub.vibratory_N)
+    res = sol.evaluation.result
+    hub = hub_forces(model, res, flow.mu_x, flow.mu_y, inertia)
+    moments = harmonic_amplitude(hub_moment_history(_blade_moment(aircraft, rotor, res), res.psi,
+                                                    model.rotor.n_blades), model.rotor.n_blades)
+    values = (hub.h_force_N, hub.y_force_N, *hub.mean_N[:2], *hub.vibratory_N, *moments)
     return dict(zip(KEYS, (float(v) for v in values), strict=True))
+
+
+def _blade_moment(aircraft: Aircraft, rotor: AircraftRotor, result) -> np.ndarray:
+    """Blade 0's flap moment about the hub centre over the last revolution (N m): the force summation
+    (Eqs. 4.27-4.29) for elastic modes, the root modal curvature with ``hub_moments: root_curvature``,
+    the rigid blade's exact hinge loads for the rigid mode."""
+    model, mr = rotor.model, aircraft.main_rotor
+    if rotor.blade is None:
+        return rigid_blade_moment(mr, result, model.weight)
+    if model.hub_moments is None:
+        return result.q_blade0[:, :model.n_flap] @ model.modes.root_moment_N_m
+    _, _, loads = march_hub_moments(rotor.blade, rotor.modal_solution, model.n_flap, result, model.r,
+                                    mr.root_cutout, mr.n_blades, mr.omega_rad_s,
+                                    precone_rad=model.precone_rad)
+    return loads.hub_moment_N_m

@@ -153,6 +153,7 @@ class Level3Options:
     aerofoil: str | None = None
     hub_moments: str = "force_summation"  # elastic modes: Eqs. 4.27-4.29, or "root_curvature" (EI w'')
     precone_deg: float = 0.0      # hub pre-cone (thesis Eq. 4.6b)
+    kinematics: str = "small_deflection"  # or "rotation_chain" (element velocities, Eqs. 4.4-4.23)
 
 
 @dataclass(frozen=True)

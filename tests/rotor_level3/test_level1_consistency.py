@@ -3,6 +3,8 @@ and quasi-steady aerodynamics reproduce level 1's harmonic-balance rotor (power 
 within 0.2 deg) in wind-tunnel trim. Level 1 (rotor/level1/blade_element.py with the flap equations of
 rotor/level1/trim.py) is solved here by its own harmonic balance."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.optimize import fsolve
@@ -16,14 +18,18 @@ GRID = rotor_grid(BO105, n_radial=12, n_azimuth=72)
 MODEL = rigid_model(BO105, GRID)
 
 
-def test_march_at_fixed_controls_matches_level1_flapping_and_loads():
+@pytest.mark.parametrize("kinematics", ["small_deflection", "rotation_chain"])
+def test_march_at_fixed_controls_matches_level1_flapping_and_loads(kinematics):
     """Same controls: the periodic time-marched flapping equals the harmonic balance (first harmonics
-    within 0.02 deg) and thrust and torque agree within 0.5 %."""
+    within 0.02 deg) and thrust and torque agree within 0.5 %, with the small-deflection element
+    velocities and with those of the full rotation chain (`chain_velocities.py`; measured 0.014 deg,
+    -0.13 % thrust, -0.16 % torque: second-order terms of the 3-4 deg flap angles)."""
+    model = dataclasses.replace(MODEL, kinematics=kinematics)
     f = flow(0.2, -5.0, 0.02)
     th = (np.radians(8.0), np.radians(1.0), np.radians(-4.0))
     beta = fsolve(lambda b: level1(GRID, (*th, *b), f)[0], [0.05, 0.0, 0.0], xtol=1e-12)
     _, loads = level1(GRID, (*th, *beta), f)
-    res = march(MODEL, Controls(*th), f, initial_state(MODEL), n_revs=8)
+    res = march(model, Controls(*th), f, initial_state(model), n_revs=8)
     assert res.periodicity < 1e-4
     assert np.degrees([res.beta0_rad, res.beta1c_rad, res.beta1s_rad]) == pytest.approx(
         np.degrees(beta), abs=0.02)

@@ -133,7 +133,7 @@ def aircraft_rotor(aircraft: Aircraft) -> AircraftRotor:
     model = rotor_model(mr, modes, grid.r, grid.weight, grid.lifting, _sections(aircraft), lag,
                         _wake(aircraft))
     precone = float(np.deg2rad(opts.precone_deg))
-    model = dataclasses.replace(model, precone_rad=precone)
+    model = dataclasses.replace(model, precone_rad=precone, kinematics=opts.kinematics)
     if opts.lag_modes:
         model = dataclasses.replace(model, coriolis=_coriolis(mr, blade, solution, lag_solution, opts))
     if opts.flap_modes and opts.hub_moments == "force_summation":

@@ -36,25 +36,44 @@ import numpy as np
 HUB_WIND = np.diag([-1.0, 1.0, -1.0])   # Eq. 4.2: O <-> hub-wind axes ([HW] = [HW]^-1)
 
 
-def _rot_x(a):
-    """``[[1, 0, 0], [0, c, s], [0, -s, c]]`` for angles ``a`` (any shape -> shape + (3, 3))."""
+def _rotation(a, axis: int, sign: float) -> np.ndarray:
+    """Elementary rotation about ``axis`` for angles ``a`` (any shape -> shape + (3, 3)): cosines on
+    the other two diagonal places, ``sign * sin`` above the diagonal's pair and ``-sign * sin`` below."""
     a = np.asarray(a, dtype=float)
-    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
-    return np.stack([np.stack([o, z, z], -1), np.stack([z, c, s], -1), np.stack([z, -s, c], -1)], -2)
+    out = np.zeros(a.shape + (3, 3))
+    i, j = [k for k in range(3) if k != axis]
+    c, s = np.cos(a), np.sin(a)
+    out[..., axis, axis] = 1.0
+    out[..., i, i] = c
+    out[..., j, j] = c
+    out[..., i, j] = sign * s
+    out[..., j, i] = -sign * s
+    return out
+
+
+def _rot_x(a):
+    """``[[1, 0, 0], [0, c, s], [0, -s, c]]`` (Eqs. 4.6a, 4.23b)."""
+    return _rotation(a, 0, 1.0)
 
 
 def _rot_y(a):
     """``[[c, 0, s], [0, 1, 0], [-s, 0, c]]`` (Eqs. 4.6b, 4.23d)."""
-    a = np.asarray(a, dtype=float)
-    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
-    return np.stack([np.stack([c, z, s], -1), np.stack([z, o, z], -1), np.stack([-s, z, c], -1)], -2)
+    return _rotation(a, 1, 1.0)
 
 
 def _rot_z(a):
     """``[[c, -s, 0], [s, c, 0], [0, 0, 1]]`` (Eqs. 4.6c, 4.23a, 4.23c)."""
-    a = np.asarray(a, dtype=float)
-    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
-    return np.stack([np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)], -2)
+    return _rotation(a, 2, -1.0)
+
+
+def _cross(a, b) -> np.ndarray:
+    """``a x b`` over the last axis, broadcast (numpy's ``cross`` without its axis shuffling)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def root_frame(psi_rad, collective_rad=0.0, precone_rad=0.0, prelag_rad=0.0) -> np.ndarray:
@@ -154,7 +173,7 @@ class HubMotion:
         w_o = np.asarray(self.angular_velocity_rad_s, dtype=float)
         w = w_o + self.omega_rad_s * e_z
         w_dot = (np.asarray(self.angular_acceleration_rad_s2, dtype=float) + self.omega_dot_rad_s2 * e_z
-                 + self.omega_rad_s * np.cross(w_o, e_z))
+                 + self.omega_rad_s * _cross(w_o, e_z))
         return w, w_dot
 
 
@@ -176,6 +195,24 @@ def _apply(matrix, vec):
     return np.einsum("...ij,...j->...i", matrix, vec)
 
 
+def _velocity_terms(hub: HubMotion, psi_rad, root_radius_m, length_m, beta, zeta, rate, root):
+    """Root position and velocity in O (Eqs. 4.4, 4.8a), the element's position relative to the root
+    and its relative velocity in O (Eqs. 4.9, 4.18a, 4.19) and its absolute velocity (Eq. 4.20a)."""
+    w_a, _ = hub.root_rates()
+    psi = np.asarray(psi_rad, dtype=float)
+    r_a = root_radius_m * np.stack([np.cos(psi), np.sin(psi), np.zeros_like(psi)], -1)      # Eq. 4.4
+    u_a = hub.velocity_m_s + _cross(w_a, r_a)                                                # Eq. 4.8a
+    r_rel = element_position(length_m, beta, zeta)                                           # Eq. 4.9
+    back = np.swapaxes(root, -1, -2)                                                         # [A_i]^-1
+    r_o, u_o = _apply(back, r_rel), _apply(back, _cross(rate, r_rel))                        # 4.18a, 4.19
+    return r_a, r_rel, r_o, u_o, u_a + u_o + _cross(w_a, r_o)                                # Eq. 4.20a
+
+
+def element_velocity(hub: HubMotion, psi_rad, root_radius_m, length_m, beta, zeta, rate, root):
+    """The absolute element velocity in O alone (Eq. 4.20a; arguments as :func:`element_kinematics`)."""
+    return _velocity_terms(hub, psi_rad, root_radius_m, length_m, beta, zeta, rate, root)[-1]
+
+
 def element_kinematics(hub: HubMotion, psi_rad, root_radius_m, length_m, beta, zeta, rate, accel,
                        root, frame) -> ElementKinematics:
     """Eqs. 4.4, 4.8, 4.9, 4.18-4.21 for elements at ``length_m`` outboard of the root radius
@@ -184,16 +221,11 @@ def element_kinematics(hub: HubMotion, psi_rad, root_radius_m, length_m, beta, z
     :func:`element_rates`), root frames ``root`` (:func:`root_frame`) and local frames ``frame``
     (:func:`local_frame`); all broadcast together."""
     w_a, w_a_dot = hub.root_rates()
-    psi = np.asarray(psi_rad, dtype=float)
-    r_a = root_radius_m * np.stack([np.cos(psi), np.sin(psi), np.zeros_like(psi)], -1)      # Eq. 4.4
-    u_a = hub.velocity_m_s + np.cross(w_a, r_a)                                                # Eq. 4.8a
-    a_a = hub.acceleration_m_s2 + np.cross(w_a, np.cross(w_a, r_a)) + np.cross(w_a_dot, r_a)   # Eq. 4.8b
-    r_rel = element_position(length_m, beta, zeta)                                            # Eq. 4.9
-    u_rel = np.cross(rate, r_rel)                                                             # Eq. 4.18a
-    a_rel = np.cross(accel, r_rel) + np.cross(rate, np.cross(rate, r_rel))                    # Eq. 4.18b
-    back = np.swapaxes(root, -1, -2)                                                          # [A_i]^-1
-    r_o, u_o, a_o = _apply(back, r_rel), _apply(back, u_rel), _apply(back, a_rel)             # Eq. 4.19
-    vel = u_a + u_o + np.cross(w_a, r_o)                                                      # Eq. 4.20a
-    acc = (a_a + a_o + 2.0 * np.cross(w_a, u_o) + np.cross(w_a_dot, r_o)
-           + np.cross(w_a, np.cross(w_a, r_o)))                                               # Eq. 4.20b
+    r_a, r_rel, r_o, u_o, vel = _velocity_terms(hub, psi_rad, root_radius_m, length_m, beta, zeta, rate,
+                                                root)
+    a_a = hub.acceleration_m_s2 + _cross(w_a, _cross(w_a, r_a)) + _cross(w_a_dot, r_a)       # Eq. 4.8b
+    a_rel = _cross(accel, r_rel) + _cross(rate, _cross(rate, r_rel))                         # Eq. 4.18b
+    a_o = _apply(np.swapaxes(root, -1, -2), a_rel)                                           # Eq. 4.19c
+    acc = (a_a + a_o + 2.0 * _cross(w_a, u_o) + _cross(w_a_dot, r_o)
+           + _cross(w_a, _cross(w_a, r_o)))                                                  # Eq. 4.20b
     return ElementKinematics(r_a + r_o, vel, acc, frame, _apply(frame, vel), _apply(frame, acc))

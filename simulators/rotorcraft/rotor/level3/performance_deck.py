@@ -45,7 +45,8 @@ DECK_VERSION = "level3-deck-3"   # 2: advance-ratio nodes clustered at low speed
 #: nodes of the increment per axis (a subset of the level-1 deck's axis, both ends kept)
 CORRECTION_NODES = {"cw": 3, "mu": 11, "lc": 6, "mtip": 1}
 DEFAULT_JOBS = 2
-_SOURCES = ("aerofoil_constants.py", "aircraft_rotor.py", "coriolis_coupling.py", "direct_trims.py",
+_SOURCES = ("aerofoil_constants.py", "aircraft_rotor.py", "blade_kinematics.py", "chain_velocities.py",
+            "coriolis_coupling.py", "direct_trims.py",
             "flap_modes.py", "force_summation.py", "free_flight_balance.py", "free_flight_inflow.py",
             "free_flight_peters_he.py", "free_flight_trim.py", "hub_force_summation.py", "inflow_models.py",
             "lb_attached.py", "lb_stall.py", "modal_integrator.py", "performance_deck.py",

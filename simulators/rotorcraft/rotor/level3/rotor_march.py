@@ -28,6 +28,7 @@ import numpy as np
 
 from simulators.rotorcraft.aircraft import MainRotor
 
+from .chain_velocities import chain_velocities
 from .flap_modes import FlapModes
 from .inflow_models import UniformInflow
 from .modal_integrator import duhamel_integrator
@@ -118,6 +119,7 @@ class RotorModel:
     hub_moments: object = None  # result -> (roll, pitch) N m by force summation (None: root moments)
     coriolis: object = None  # flap-lag Coriolis coupling (:mod:`.coriolis_coupling`; lag modes only)
     precone_rad: float = 0.0  # pre-cone beta_p (Eq. 4.6b): flap deflections measured from the coned axis
+    kinematics: str = "small_deflection"  # or "rotation_chain" (:mod:`.chain_velocities`)
 
     @property
     def n_flap(self) -> int:
@@ -157,10 +159,13 @@ class RotorModel:
         v_dot = 0.0 if self.lag_modes is None else qdot[:, nf:] @ self.lag_modes.shape_m
         theta = (controls.theta0_rad + rot.twist_rad * (r - 0.75) + controls.theta1c_rad * cp
                  + controls.theta1s_rad * sp)
-        ut = r + flow.mu_x * sp + flow.mu_y * cp - v_dot / vt
-        up = (lam_i - flow.mu_z + w_dot / vt
-              + slope * (flow.mu_x * cp - flow.mu_y * sp)
-              - r * (flow.roll_rate_rad_s * sp + flow.pitch_rate_rad_s * cp) / rot.omega_rad_s)
+        if self.kinematics == "rotation_chain":
+            ut, up = chain_velocities(self, q, qdot, psi_b, flow, lam_i)
+        else:
+            ut = r + flow.mu_x * sp + flow.mu_y * cp - v_dot / vt
+            up = (lam_i - flow.mu_z + w_dot / vt
+                  + slope * (flow.mu_x * cp - flow.mu_y * sp)
+                  - r * (flow.roll_rate_rad_s * sp + flow.pitch_rate_rad_s * cp) / rot.omega_rad_s)
         theta_rate = rot.omega_rad_s * (controls.theta1s_rad * cp - controls.theta1c_rad * sp)
         d_t, d_q, new = self.sections.forces(section_state, theta, theta_rate, ut, up, self.lifting[None, :],
                                              vt, flow.speed_of_sound_m_s, rot.chord_m, dt)

@@ -125,3 +125,13 @@ def test_bad_input_is_one_line_exit_2(tmp_path):
     path = level3_file(tmp_path, "rotor_level3:\n  flap_modes: 11\n")
     one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
                    "flap_modes", path.name)
+
+
+def test_bad_precone_and_kinematics_are_one_line_exit_2(tmp_path):
+    """A pre-cone outside -5..10 deg and an unknown kinematics name: exit 2, one line naming the key."""
+    path = level3_file(tmp_path, "rotor_level3:\n  precone_deg: 25\n")
+    one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
+                   "rotor_level3.precone_deg", path.name)
+    path = level3_file(tmp_path, "rotor_level3:\n  kinematics: exact\n")
+    one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
+                   "rotor_level3.kinematics", path.name)

@@ -58,16 +58,21 @@ class WakeFixedPoint:
 
 
 def iterate_wake(trim_pass: Callable[[np.ndarray | None], WakeState], *, tolerance: float = TOLERANCE,
-                 max_passes: int = MAX_PASSES) -> WakeFixedPoint:
+                 max_passes: int = MAX_PASSES, initial_term: np.ndarray | None = None) -> WakeFixedPoint:
     """Fixed-point iteration T_{k+1} = G(T_k) of the wake term, G being ``trim_pass`` (a trim with the
     given wake term, None for the free-stream interference only, returning its outputs and the wake
     term of its trimmed rotor). Stops at ``max |T_{k+1} - T_k| < tolerance`` or after ``max_passes``
-    trims (at least 2: the free-stream pass and one with the wake)."""
+    trims, at least 2: the first trim is never the answer (so it may be trimmed loosely). It trims
+    with T_0 = 0 (the free-stream pass) or, warm-started, with ``initial_term`` (e.g. the converged
+    term of a neighbouring deck node: the second trim then starts nearer the fixed point). The stopping
+    criterion is the same either way, so the answer is the cold iteration's within the tolerance."""
     if not tolerance > 0.0 or max_passes < 2:
         raise ValueError("tolerance must be positive and max_passes at least 2")
-    state = trim_pass(None)
-    term = np.zeros_like(state.next_term)
-    changes = [float(np.max(np.abs(state.next_term)))]          # |T_1 - T_0|
+    term = None if initial_term is None else np.asarray(initial_term, dtype=float)
+    state = trim_pass(term)
+    if term is None:
+        term = np.zeros_like(state.next_term)
+    changes = [float(np.max(np.abs(state.next_term - term)))]          # |T_1 - T_0|
     for passes in range(2, max_passes + 1):
         term = state.next_term
         state = trim_pass(term)

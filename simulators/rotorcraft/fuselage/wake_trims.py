@@ -20,6 +20,7 @@ cycle. Switched on by the geometry's ``rotor_wake`` (:func:`wake_on`; aircraft f
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -31,6 +32,11 @@ from simulators.rotorcraft.fuselage.wake_coupling import (
 )
 from simulators.rotorcraft.fuselage.wake_fixed_point import WakeFixedPoint, WakeState, iterate_wake
 
+#: residual and periodicity of the first level-3 trim of a wake fixed point (with T_0 = 0 or a warm
+#: start's term): that pass is never the answer (:func:`.wake_fixed_point.iterate_wake` accepts from
+#: the second on), it gives only the next wake term and the next trim's start; a residual of 1e-4
+#: (thrust 1e-4 of the weight) moves that term by about 1e-4 of itself
+FIRST_PASS_TOLERANCE = 1e-4
 PSI_TABLE = np.linspace(0.0, 2.0 * np.pi, 72, endpoint=False)
 R_TABLE = np.linspace(0.0, 1.0, 21)
 
@@ -121,19 +127,55 @@ def peters_he_inflow(aircraft, model, states: np.ndarray, ground: float) -> Tabu
     return TabulatedDiscInflow(R_TABLE * mr.radius_m, PSI_TABLE, lam.T * mr.tip_speed_m_s)
 
 
-def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw) -> WakeFixedPoint:
+@dataclass(frozen=True)
+class WarmStart:
+    """Where a level-3 wake fixed point starts from: the fixed point of a neighbouring condition (its
+    trim's controls and periodic march state) and the first wake term to trim with (that neighbour's
+    converged term, or a prediction from two neighbours: :func:`predicted_term`)."""
+
+    neighbour: WakeFixedPoint
+    term: np.ndarray
+
+
+def predicted_term(previous: list[tuple[float, WakeFixedPoint]], airspeed_m_s: float) -> WarmStart | None:
+    """The warm start of the next condition of a line (``previous``: (airspeed, fixed point) of the
+    conditions already trimmed on it, in order): the last converged term, extrapolated linearly in
+    airspeed from the last two when the new airspeed continues their direction at most twice their
+    spacing further on (a deck line along the advance ratio); None for the line's first condition.
+    The wake term varies smoothly with airspeed (skew angle and induced inflow), so the linear
+    prediction's error is second order in the spacing."""
+    if not previous:
+        return None
+    v1, last = previous[-1]
+    term = np.asarray(last.wake_term, dtype=float)
+    if len(previous) >= 2:
+        v0, before = previous[-2]
+        step, ahead = v1 - v0, airspeed_m_s - v1
+        if step != 0.0 and 0.0 < ahead / step <= 2.0:
+            term = term + (term - np.asarray(before.wake_term, dtype=float)) * (ahead / step)
+    return WarmStart(last, term)
+
+
+def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw,
+                     warm: WarmStart | None = None) -> WakeFixedPoint:
     """Level-3 free-flight trim of the one-point condition ``c`` with ``rotor`` (level 3's
     ``AircraftRotor``; its grid carries the free-stream interference) and the wake at its fixed point;
-    each pass starts from the previous pass's trim. The result's ``solution`` is the last pass's
-    ``FreeFlightSolution`` (its march: flap harmonics, loads). Raises what ``trim_physical`` raises."""
+    each pass starts from the previous pass's trim (controls and periodic march state). ``warm``
+    (:class:`WarmStart`): the first pass trims with its term, from its neighbour's controls and march
+    state; None: the cold iteration from the free-stream interference. The result's ``solution`` is the last
+    pass's ``FreeFlightSolution`` (its march: flap harmonics, loads). Raises what ``trim_physical``
+    raises."""
     base, vt = rotor.grid.fuselage, aircraft.main_rotor.tip_speed_m_s
     development = aircraft.fuselage_geometry.rotor_wake
-    start: list[np.ndarray | None] = [None]
+    start: list = [None, None, False] if warm is None else [
+        np.asarray(warm.neighbour.solution.x, dtype=float), warm.neighbour.solution.evaluation, False]
 
     def trim_pass(term):
         grid = _with_term(rotor.grid, base, term)
-        sol = trim_physical(aircraft, rotor.model, c, grid, steps_per_rev=rotor.steps_per_rev, start=start[0])
-        start[0] = sol.x
+        loose = {} if start[2] else {"tolerance": FIRST_PASS_TOLERANCE, "periodicity": FIRST_PASS_TOLERANCE}
+        sol = trim_physical(aircraft, rotor.model, c, grid, steps_per_rev=rotor.steps_per_rev, start=start[0],
+                            march_from=start[1], **loose)
+        start[:] = [sol.x, sol.evaluation, True]
         raw = level1_style_raw(aircraft, sol, c, grid)
         states = sol.evaluation.inflow_states
         if getattr(rotor.model, "wake", None) is not None and states is not None:
@@ -143,15 +185,16 @@ def level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw) -> Wak
         wind = [float(np.ravel(a)[0]) for a in _wind(c, raw)]
         return WakeState(raw, wake_inflow_ratio(base, *wind, inflow, vt, development), sol)
 
-    return iterate_wake(trim_pass)
+    return iterate_wake(trim_pass, initial_term=None if warm is None else warm.term)
 
 
-def level3_wake_raw(aircraft, rotor, c, trim_physical, level1_style_raw, error=RuntimeError
-                    ) -> dict[str, np.ndarray]:
-    """The raw outputs of :func:`level3_wake_trim`; raises ``error`` (level 3's ``TrimError``, the
-    class ``trim_physical`` raises) when the wake iteration does not converge."""
-    fixed = level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw)
+def level3_wake_raw(aircraft, rotor, c, trim_physical, level1_style_raw, error=RuntimeError,
+                    warm: WarmStart | None = None) -> tuple[dict[str, np.ndarray], WakeFixedPoint]:
+    """The raw outputs of :func:`level3_wake_trim` and its fixed point (the next node's ``warm``);
+    raises ``error`` (level 3's ``TrimError``, the class ``trim_physical`` raises) when the wake
+    iteration does not converge."""
+    fixed = level3_wake_trim(aircraft, rotor, c, trim_physical, level1_style_raw, warm)
     if not fixed.converged:
         raise error(f"the rotor wake on the fuselage did not converge in {fixed.passes} passes "
                     f"(last change {fixed.change:.2g})")
-    return fixed.raw
+    return fixed.raw, fixed

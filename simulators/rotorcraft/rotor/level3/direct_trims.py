@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from simulators.rotorcraft.aircraft import Aircraft
-from simulators.rotorcraft.fuselage.wake_trims import level3_wake_raw, wake_on
+from simulators.rotorcraft.fuselage.wake_trims import level3_wake_raw, predicted_term, wake_on
 from simulators.rotorcraft.rotor.level1 import trim as level1
 
 from .aircraft_rotor import AircraftRotor, aircraft_rotor
@@ -19,18 +19,26 @@ from .free_flight_trim import TrimError, trim_physical
 from .trim_outputs import level1_style_raw
 
 
-def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c) -> tuple[dict[str, np.ndarray], np.ndarray, list]:
+def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c, warm_start: bool = True
+               ) -> tuple[dict[str, np.ndarray], np.ndarray, list]:
     """Level-3 trims at every point of the physical conditions ``c`` (level 1's ``_Condition``):
     ``(raw, converged, errors)`` with ``raw`` the keys of level 1's ``raw_outputs`` (level 1's trim
-    where level 3 failed) and ``errors`` the failure text per point ('' where converged)."""
+    where level 3 failed) and ``errors`` the failure text per point ('' where converged). With the
+    rotor wake on the body and ``warm_start``, each point's wake fixed point starts from the previous
+    point's when that converged (``fuselage.wake_trims.level3_wake_trim``'s ``warm``: the deck hands
+    its nodes over as lines along the advance ratio)."""
     n = c.weight.size
     rows, converged, errors = [], np.zeros(n, dtype=bool), []
+    line: list = []           # (airspeed, wake fixed point) of the converged points before this one
     for i in range(n):
         ci = c.take(np.array([i]))
         try:
             if wake_on(aircraft):  # the rotor wake on the body at its fixed point (docs/fuselage.md)
-                rows.append(level3_wake_raw(aircraft, rotor, ci, trim_physical, level1_style_raw,
-                                            TrimError))
+                speed = float(ci.airspeed[0])
+                warm = predicted_term(line, speed) if warm_start else None
+                raw, fixed = _wake_node(aircraft, rotor, ci, warm)
+                rows.append(raw)
+                line.append((speed, fixed))
             else:
                 sol = trim_physical(aircraft, rotor.model, ci, rotor.grid, steps_per_rev=rotor.steps_per_rev)
                 rows.append(level1_style_raw(aircraft, sol, ci, rotor.grid))
@@ -38,11 +46,23 @@ def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c) -> tuple[dict[str, n
             x, _, _ = level1.solve(aircraft, ci, grid=rotor.grid)
             rows.append(level1.raw_outputs(aircraft, rotor.grid, x, ci))
             errors.append(str(error))
+            line.clear()
             continue
         converged[i] = True
         errors.append("")
     raw = {k: np.concatenate([np.atleast_1d(r[k]) for r in rows]) for k in rows[0]} if rows else {}
     return raw, converged, errors
+
+
+def _wake_node(aircraft: Aircraft, rotor: AircraftRotor, c, warm):
+    """One point's wake fixed point, warm-started from ``warm`` if given; a warm start that fails is
+    retried cold (a failure is then the cold iteration's own)."""
+    if warm is not None:
+        try:
+            return level3_wake_raw(aircraft, rotor, c, trim_physical, level1_style_raw, TrimError, warm)
+        except TrimError:
+            pass
+    return level3_wake_raw(aircraft, rotor, c, trim_physical, level1_style_raw, TrimError)
 
 
 def level3_trim_conditions(aircraft: Aircraft, mass_kg, airspeed_m_s, climb_rate_m_s, altitude_m, bank_rad,

@@ -185,10 +185,14 @@ def free_flight_trim(aircraft: Aircraft, model: RotorModel, condition: level1.Fl
 def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, steps_per_rev: int = 72,
                   tolerance: float = 2e-6, periodicity: float = 1e-6, max_iterations: int = 20,
                   max_revs: int = 60, start: np.ndarray | None = None, heading_rate_rad_s: float = 0.0,
-                  bank_rad: float = 0.0) -> FreeFlightSolution:
+                  bank_rad: float = 0.0, march_from: Evaluation | None = None) -> FreeFlightSolution:
     """:func:`free_flight_trim` at a physical condition ``c`` of one point (level 1's ``_Condition``:
     density, speed of sound, speeds, apparent weight, ground-effect factor), e.g. a deck node; a
-    steady turn's heading rate and bank (:mod:`.body_rates`) put its body rates into the march."""
+    steady turn's heading rate and bank (:mod:`.body_rates`) put its body rates into the march.
+    ``march_from``: a periodic evaluation of a nearby trim (the previous pass of the fuselage wake's
+    fixed point, a neighbouring deck node) whose end state and inflow states start the first march
+    instead of the rest state and level 1's inflow (fewer revolutions to periodicity; the accepted
+    trim meets the same residual and periodicity)."""
     x1_all, converged, _ = level1.solve(aircraft, c, grid=grid)
     if not converged[0]:
         raise TrimError("the level-1 trim used as the starting point did not converge")
@@ -197,8 +201,11 @@ def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, 
     problem = _Problem(aircraft, model, c, steps_per_rev, periodicity, max_revs, grid.fuselage,
                        heading_rate_rad_s, bank_rad)
     x_start = x1[:N_TRIM].copy() if start is None else np.asarray(start, dtype=float).copy()
-    ev = problem.evaluate(x_start, initial_state(model), problem.start_states(x1[9], x1[10]),
-                          LOOSE_PERIODICITY)
+    if march_from is None:
+        state, seed = initial_state(model), problem.start_states(x1[9], x1[10])
+    else:
+        state, seed = march_from.result.state, march_from.inflow_states
+    ev = problem.evaluate(x_start, state, seed, LOOSE_PERIODICITY)
     for it in range(1, max_iterations + 1):
         if np.max(np.abs(ev.residual)) < tolerance:
             if ev.periodicity_target <= periodicity:

@@ -159,6 +159,18 @@ def _progress(total: int, desc: str):
     return tqdm(total=total, desc=desc, unit="trim", mininterval=2.0, leave=False)
 
 
+def node_lines(shape: tuple[int, int, int, int], jobs: int) -> list[np.ndarray]:
+    """The flat indices of a (cw, mu, lc, mtip) node grid of ``shape`` grouped into lines along the
+    advance ratio (ascending), each trimmed in order by one process so that a node's rotor-wake fixed
+    point starts from its neighbour's (:func:`.direct_trims.trim_nodes`); lines are halved while there
+    are fewer than two per process (both cores busy on a small grid)."""
+    flat = np.arange(int(np.prod(shape))).reshape(shape)
+    lines = [flat[i, :, j, k] for i in range(shape[0]) for j in range(shape[2]) for k in range(shape[3])]
+    while len(lines) < 2 * jobs and max(line.size for line in lines) > 1:
+        lines = [part for line in lines for part in np.array_split(line, 2) if part.size]
+    return lines
+
+
 def build_increment(aircraft: Aircraft, level1_table: dict[str, np.ndarray], indices: dict[str, np.ndarray],
                     jobs: int = DEFAULT_JOBS) -> dict[str, np.ndarray]:
     """Trim the level-3 rotor at the nodes ``indices`` of the level-1 free-air deck ``level1_table`` (its
@@ -173,24 +185,26 @@ def build_increment(aircraft: Aircraft, level1_table: dict[str, np.ndarray], ind
     rows = np.zeros((n, base.shape[1]))
     failed = 0
     jobs = max(1, min(int(jobs), n, os.cpu_count() or 1))
+    lines = node_lines(tuple(axes[k].size for k in names), jobs)
     with _progress(n, f"level-3 deck ({jobs} processes)") as bar:
         if jobs == 1:
-            for i in range(n):
-                rows[i], errors = _trim_node_rows(aircraft, *(f[i] for f in flat))
-                failed += bool(errors[0])
-                bar.update()
+            for line in lines:
+                rows[line], errors = _trim_node_rows(aircraft, *(f[line] for f in flat))
+                failed += sum(map(bool, errors))
+                bar.update(line.size)
         else:
             # loky's executor (joblib's process pool, the evaluator's backend): fresh interpreters that
             # never re-run the caller's main module, also from inside another pool's worker
             from joblib.externals.loky import ProcessPoolExecutor
 
             with ProcessPoolExecutor(max_workers=jobs) as pool:
-                futures = {pool.submit(_trim_node_rows, aircraft, *(f[i] for f in flat)): i for i in range(n)}
+                futures = {pool.submit(_trim_node_rows, aircraft, *(f[line] for f in flat)): line
+                           for line in lines}
                 for future in as_completed(futures):
-                    row, errors = future.result()
-                    rows[futures[future]] = row[0]
-                    failed += bool(errors[0])
-                    bar.update()
+                    line = futures[future]
+                    rows[line], errors = future.result()
+                    failed += sum(map(bool, errors))
+                    bar.update(line.size)
                     bar.set_postfix(unconverged=failed)
     keys = level1_deck.KEYS
     conv = keys.index("converged")

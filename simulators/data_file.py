@@ -26,6 +26,7 @@ from typing import Any, TypeVar
 import yaml
 
 from simulators.errors import InputError
+from simulators.regular_file import regular_file_problem
 
 #: largest YAML data or study file read (bytes; the shipped files are below 20 kB): PyYAML builds some
 #: 150 bytes of nodes per byte of a waypoint list, so this bounds the memory of a study's validation
@@ -105,8 +106,8 @@ def read_text(path: str | Path, what: str = "file", max_bytes: int = MAX_FILE_BY
     file = Path(path)
     if not file.exists():
         raise InputError(file, "", f"an existing {what}")
-    if not file.is_file():
-        raise InputError(file, "", f"{_a(what)}, not a folder")
+    if not file.is_file():   # a folder, or a FIFO / device (never opened: it would block or never end)
+        raise InputError(file, "", f"{_a(what)}, not {regular_file_problem(file) or 'a folder'}")
     try:
         size = file.stat().st_size
         if size > max_bytes:

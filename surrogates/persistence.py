@@ -20,12 +20,14 @@ from typing import Any
 
 import numpy as np
 
+from simulators.regular_file import NotARegularFile, read_regular_bytes
 from surrogates.codec import CodecError, decode, encode
 
 FORMAT = "rotorstudy-data-1"
 #: packages whose classes :func:`load` rebuilds by default (fitted surfaces)
 SURFACE_PACKAGES = ("surrogates.",)
 MAX_JSON_BYTES = 64 * 2**20
+MAX_NPZ_BYTES = 2 * 2**30
 
 
 def paths(stem: str | Path) -> tuple[Path, Path]:
@@ -61,9 +63,9 @@ def read_document(stem: str | Path) -> dict[str, Any]:
     decodes anything); :class:`CodecError` if it is not a file of this format."""
     json_path, _ = paths(stem)
     try:
-        if json_path.stat().st_size > MAX_JSON_BYTES:
-            raise CodecError(f"{json_path.name} is larger than {MAX_JSON_BYTES >> 20} MB")
-        document = json.loads(json_path.read_bytes().decode("utf-8"))
+        document = json.loads(read_regular_bytes(json_path, MAX_JSON_BYTES).decode("utf-8"))
+    except NotARegularFile as error:
+        raise CodecError(f"{json_path.name} is {error}") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as error:
         raise CodecError(f"{json_path.name} is not readable JSON ({type(error).__name__})") from None
     if not isinstance(document, dict) or document.get("format") != FORMAT:
@@ -75,7 +77,9 @@ def load_document(stem: str | Path, document: Mapping[str, Any], allowed: tuple[
     """The object of a document read by :func:`read_document`, with its arrays from ``<stem>.npz``."""
     _, npz_path = paths(stem)
     try:
-        blob = npz_path.read_bytes()
+        blob = read_regular_bytes(npz_path, MAX_NPZ_BYTES)  # a FIFO or /dev/zero: refused, not read
+    except NotARegularFile as error:
+        raise CodecError(f"{npz_path.name} is {error}") from None
     except OSError:
         raise CodecError(f"{npz_path.name} is missing") from None
     if hashlib.sha256(blob).hexdigest() != document.get("npz_sha256"):

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from simulators.regular_file import regular_file_problem
+
 DB_NAME = "campaign.sqlite"
 SERIES_DIR = "series"
 QUICK_CHECK_MAX_BYTES = 512 * 2**20  # stores up to this size are checked page by page when opened
@@ -49,6 +51,11 @@ def sqlite_header_problem(path: Path) -> str | None:
     (https://sqlite.org/fileformat.html, section 1.3): not the magic string "SQLite format 3", or a
     file shorter than the page count times the page size the header states (a truncated copy).
     ``None`` for a sound header, an empty file or no file (SQLite makes a new database there)."""
+    kind = regular_file_problem(path)
+    if kind == "a folder":
+        return "a folder, not an SQLite database file"
+    if kind is not None:  # a FIFO would block the open, /dev/zero be read as an empty database
+        return f"{kind}, not an SQLite database file"
     try:
         size = path.stat().st_size
         with open(path, "rb") as handle:

@@ -69,6 +69,8 @@ class VariableSection(Schema):
         lower, upper = self.bounds
         if not lower < upper:
             raise input_error("bounds", "lower < upper", list(self.bounds))
+        if not math.isfinite(upper - lower):   # the design scaling lower + u (upper - lower) overflows
+            raise input_error("bounds", "lower < upper with a finite width upper - lower", list(self.bounds))
         if self.baseline is not None and not lower <= self.baseline <= upper:
             raise input_error("baseline", f"a value within the bounds [{lower:g}, {upper:g}]", self.baseline)
         if isinstance(self.drives, list) and len(set(self.drives)) != len(self.drives):

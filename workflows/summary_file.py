@@ -19,8 +19,10 @@ from typing import Any
 import numpy as np
 
 from simulators.errors import InputError
+from simulators.regular_file import read_regular_bytes
 
 SUMMARY_NAME = "summary.json"
+MAX_SUMMARY_BYTES = 256 * 2**20  # the police study's summary is 0.4 MB
 _EXPECTED = "a JSON summary written by `study run` (remove it to start the summary afresh)"
 
 
@@ -49,9 +51,9 @@ def read_summary(results_dir: str | Path) -> dict[str, Any]:
     if not path.exists() and not path.is_symlink():
         return {}
     try:
-        data = path.read_bytes()
+        data = read_regular_bytes(path, MAX_SUMMARY_BYTES)  # a FIFO or /dev/zero would hang / fill memory
     except OSError as error:
-        raise InputError(path, "", _EXPECTED, got=error.strerror or type(error).__name__) from None
+        raise InputError(path, "", _EXPECTED, got=error.strerror or str(error)) from None
     try:
         value = json.loads(data.decode("utf-8"))
     except UnicodeDecodeError as error:

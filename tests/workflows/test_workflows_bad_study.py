@@ -36,6 +36,8 @@ CASES = [
     ),
     ("bounds reversed", ("[-5, 10]", "[10, -5]"), "variables.x1.bounds", "lower < upper"),
     ("bounds not numbers", ("[-5, 10]", "[low, 10]"), "variables.x1.bounds", "two finite numbers"),
+    # hostile9: each bound finite but the width overflows: every design but the baseline was inf
+    ("bounds of infinite width", ("[-5, 10]", "[-1.0e308, 1.0e308]"), "variables.x1.bounds", "finite width"),
     (
         "baseline outside bounds",
         ("baseline: 0}", "baseline: 11}"),

@@ -8,6 +8,8 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from simulators.errors import InputError
+from simulators.regular_file import regular_file_problem
 from workflows.figure_render import Runner, deferred
 from workflows.report.assemble import build_document
 from workflows.report.collect import ReportData, collect_from_records, load_study_info
@@ -49,7 +51,11 @@ def requesting_steps(study_steps: Iterable[str], summary: Mapping[str, Any]) -> 
 def read_records(results_dir: Path, study_file: str | Path, summary: Mapping[str, Any]) -> list[Record]:
     """The stored evaluations of the study's current model (rows of an earlier configuration or data
     left out, as ``study export`` does) in the campaign store in ``results_dir`` (read only)."""
-    if not (Path(results_dir) / STORE_NAME).is_file():
+    store_path = Path(results_dir) / STORE_NAME
+    kind = regular_file_problem(store_path)   # a FIFO or device there: not "no store yet"
+    if kind is not None:
+        raise InputError(store_path, "", "a campaign store written by `study run` (SQLite)", got=kind)
+    if not store_path.is_file():
         return []
     from workflows.campaign import Campaign
     from workflows.pipeline import study_identity

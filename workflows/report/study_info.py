@@ -83,7 +83,8 @@ class StudyInfo:
 
 
 def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    with open(path, "rb") as handle:   # streamed: a data file named in the config may be large
+        return hashlib.file_digest(handle, "sha256").hexdigest()
 
 
 def as_float(value: Any, default: float = math.nan) -> float:

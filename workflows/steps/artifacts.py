@@ -26,6 +26,7 @@ import numpy as np
 from pydantic import BaseModel
 
 from simulators.errors import InputError
+from simulators.regular_file import regular_file_problem
 from surrogates.codec import NOT_SCALAR, CodecError, python_scalar
 from surrogates.persistence import load_document, read_document, save
 from workflows.step_timing import WorkCount
@@ -83,6 +84,11 @@ def artifact_folder(results_dir: Path, step_name: str) -> Path:
 def write_artifact(results_dir: Path, step_name: str, obj: Any, key: str) -> None:
     """Save ``obj`` as the artifact of ``step_name`` under ``key``; remove earlier-format pickles."""
     folder = artifact_folder(results_dir, step_name)
+    for suffix in (".json", ".npz"):   # a FIFO or a link is replaced by the new file; a folder is not
+        path = folder / f"{STEM}{suffix}"
+        if path.is_dir():
+            raise InputError(path, "", f"the artifact file of step {step_name} (move the folder away)",
+                             got="a folder")
     save(obj, folder / STEM, meta={"inputs_hash": key, "step": step_name})
     for name in LEGACY_FILES:
         (folder / name).unlink(missing_ok=True)
@@ -95,6 +101,9 @@ def read_artifact(results_dir: Path, step_name: str, key: str) -> Any | None:
     folder = artifact_folder(results_dir, step_name)
     stem = folder / STEM
     where = f"{ARTIFACTS_DIR}/{step_name}"
+    kind = regular_file_problem(stem.with_name(f"{STEM}.json"))   # a FIFO, a device, a folder
+    if kind is not None:
+        raise ArtifactRefused(f"{where}/{STEM}.json refused: it is {kind}")
     if not stem.with_name(f"{STEM}.json").is_file():
         if (folder / LEGACY_FILES[0]).is_file():
             raise ArtifactRefused(f"{where}/{LEGACY_FILES[0]} is a pickle of an earlier version, not opened")

@@ -1,0 +1,172 @@
+"""Files of a results folder or a study replaced by something that is not a regular file (hostile9).
+
+A FIFO (named pipe) blocks ``open`` until a writer comes, so a command reading one hung for ever;
+``/dev/zero`` behind a symbolic link never ends, so reading it took all memory (``study status`` with
+``summary.json -> /dev/zero`` was killed by the kernel at 21 GB). Each is now one line naming the file
+and what it is, exit 2 (a step's artifact: refused and recomputed by ``study run``), never a hang.
+Every case runs under an alarm (in-process) or a memory limit (in a child process), so the old code
+fails the test instead of hanging or exhausting the machine."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from tests.study_texts import two_objective_study
+from workflows.cli import main
+from workflows.pipeline import RunOptions, run_pipeline
+from workflows.study import load_study
+
+STUDY = two_objective_study("special", """\
+  - {name: doe, step: doe, samples: 12, seed: 4}
+  - {name: rsm, step: surrogate, data: doe, method: rbf}
+  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 4, verify: 0, restarts: 0,
+     anchors_from_optima: false}
+  - {name: front_model, step: pareto_model, pareto: front}
+""")
+OPTS = RunOptions(jobs=1, quiet=True, progress=False)
+REPO = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def base(tmp_path_factory):
+    root = tmp_path_factory.mktemp("special")
+    study = root / "study.yaml"
+    study.write_text(textwrap.dedent(STUDY), encoding="utf-8")
+    run_pipeline(load_study(study), root / "results", OPTS)
+    return root
+
+
+@pytest.fixture()
+def campaign(base, tmp_path):
+    shutil.copy(base / "study.yaml", tmp_path / "study.yaml")
+    shutil.copytree(base / "results", tmp_path / "results")
+    return tmp_path / "study.yaml", tmp_path / "results"
+
+
+@contextlib.contextmanager
+def no_hang(seconds: int = 30):
+    """Fail (instead of blocking for ever) when the body does not return within ``seconds``."""
+    def hung(*_):
+        raise AssertionError(f"the command hung for {seconds} s")
+
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def _one_line(argv, capsys, code=2):
+    capsys.readouterr()
+    with no_hang():
+        got = main(argv)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert got == code, (argv, err)
+    assert len(err) == 1 and "Traceback" not in err[0], err
+    return err[0]
+
+
+def _fifo(path: Path) -> None:
+    path.unlink()
+    os.mkfifo(path)
+
+
+@pytest.mark.parametrize("command", [["status"], ["report", "--quiet"], ["select", "--trade", "0.5"],
+                                     ["run", "--no-progress"]])
+def test_a_summary_that_is_a_fifo_is_one_line_not_a_hang(campaign, capsys, command):
+    study, results = campaign
+    _fifo(results / "summary.json")
+    line = _one_line([command[0], str(study), "--results", str(results), *command[1:]], capsys)
+    assert "summary.json" in line and "FIFO" in line, line
+    assert (results / "summary.json").is_fifo()   # left as it was
+
+
+@pytest.mark.parametrize("command", [["status"], ["report", "--quiet"], ["select", "--trade", "0.5"],
+                                     ["export"], ["run", "--no-progress"]])
+def test_a_store_that_is_a_fifo_is_one_line_not_a_hang(campaign, capsys, command):
+    """``status`` / ``select`` / ``run`` hung in ``open``; ``report`` made a report without the store
+    and exited 0."""
+    study, results = campaign
+    _fifo(results / "campaign.sqlite")
+    line = _one_line([command[0], str(study), "--results", str(results), *command[1:]], capsys)
+    assert "campaign.sqlite" in line, line
+    assert (results / "campaign.sqlite").is_fifo()
+
+
+@pytest.mark.parametrize("name", ["artifact.json", "artifact.npz"])
+def test_an_artifact_that_is_a_fifo_is_refused_and_recomputed(campaign, capsys, name):
+    study, results = campaign
+    _fifo(results / "artifacts" / "rsm" / name)
+    capsys.readouterr()
+    with no_hang():
+        assert main(["run", str(study), "--results", str(results), "--no-progress"]) == 0
+    lines = [ln for ln in capsys.readouterr().err.splitlines() if "refused" in ln]
+    assert len(lines) == 1 and "FIFO" in lines[0] and lines[0].endswith("recomputing step rsm"), lines
+    assert (results / "artifacts" / "rsm" / name).is_file()  # written afresh
+
+
+@pytest.mark.parametrize("name", ["artifact.json", "artifact.npz"])
+def test_an_artifact_that_is_a_folder_is_one_line(campaign, capsys, name):
+    """The recomputed step could not be saved over a folder: one line naming it (was a traceback)."""
+    study, results = campaign
+    path = results / "artifacts" / "rsm" / name
+    path.unlink()
+    path.mkdir()
+    capsys.readouterr()
+    assert main(["run", str(study), "--results", str(results), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    errors = [ln for ln in err.splitlines() if ln.startswith("study: error:")]
+    assert "Traceback" not in err and len(errors) == 1, err
+    assert name in errors[0] and "folder" in errors[0], errors
+    assert path.is_dir()
+
+
+_CHILD = """
+import resource, sys
+resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, 3 * 2**30))
+from workflows.cli import main
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+@pytest.mark.parametrize("target", [("summary.json",), ("campaign.sqlite",),
+                                    ("artifacts", "rsm", "artifact.npz"),
+                                    ("artifacts", "rsm", "artifact.json")])
+def test_a_file_replaced_by_dev_zero_is_refused_in_bounded_memory(campaign, target):
+    """Read without the check, ``/dev/zero`` fills memory: the child's address space is capped at
+    3 GB, so the old code fails with a MemoryError traceback instead of exhausting the machine."""
+    study, results = campaign
+    path = results.joinpath(*target)
+    path.unlink()
+    path.symlink_to("/dev/zero")
+    command = ["run", str(study), "--results", str(results), "--no-progress", "--until", "rsm"]
+    done = subprocess.run([sys.executable, "-c", _CHILD, *command], capture_output=True, text=True,
+                          timeout=240, cwd=REPO)
+    err = done.stderr.strip().splitlines()
+    assert "Traceback" not in done.stderr and "MemoryError" not in done.stderr, done.stderr[-2000:]
+    if target[0] == "artifacts":   # a step's artifact: refused with one line, the step recomputed
+        assert done.returncode == 0, done.stderr
+        refused = [ln for ln in err if "refused" in ln]
+        assert len(refused) == 1 and "character device" in refused[0], err
+    else:
+        assert done.returncode == 2 and len(err) == 1, err
+        assert target[0] in err[0] and "character device" in err[0], err
+
+
+def test_a_study_file_that_is_a_fifo_says_so(tmp_path, capsys):
+    """``read_text`` never opens it (it would block) and no longer calls it a folder."""
+    study = tmp_path / "study.yaml"
+    os.mkfifo(study)
+    line = _one_line(["validate", str(study)], capsys)
+    assert "FIFO" in line and "folder" not in line, line

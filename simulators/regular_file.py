@@ -35,7 +35,7 @@ def regular_file_problem(path: str | Path) -> str | None:
     what it is instead ("a FIFO (named pipe)"). Never opens the file, so never blocks."""
     try:
         mode = os.stat(path).st_mode
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):   # no such file (a parent may be a file)
         return None
     return None if stat.S_ISREG(mode) else file_kind(mode)
 

@@ -132,6 +132,25 @@ def test_an_artifact_that_is_a_folder_is_one_line(campaign, capsys, name):
     assert path.is_dir()
 
 
+def test_an_artifacts_folder_that_is_a_file(campaign, capsys):
+    """``artifacts`` replaced by a file: ``select`` finds no Pareto model (one line), ``report`` goes on
+    without the surfaces, ``run`` cannot save a step there (one line naming it); never a traceback."""
+    study, results = campaign
+    shutil.rmtree(results / "artifacts")
+    (results / "artifacts").write_text("not a folder\n")
+    line = _one_line(["select", str(study), "--results", str(results), "--trade", "0.5"], capsys)
+    assert "front_model" in line, line
+    capsys.readouterr()
+    with no_hang():
+        assert main(["report", str(study), "--results", str(results), "--quiet", "--format", "md"]) == 0
+    capsys.readouterr()
+    with no_hang():
+        code = main(["run", str(study), "--results", str(results), "--no-progress"])
+    err = capsys.readouterr().err
+    errors = [ln for ln in err.splitlines() if ln.startswith("study: error:")]
+    assert code == 2 and "Traceback" not in err and len(errors) == 1 and "artifacts" in errors[0], err
+
+
 _CHILD = """
 import resource, sys
 resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, 3 * 2**30))

@@ -81,9 +81,21 @@ def artifact_folder(results_dir: Path, step_name: str) -> Path:
     return Path(results_dir) / ARTIFACTS_DIR / step_name
 
 
+def made_folder(folder: Path) -> Path:
+    """``folder`` (``artifacts/<step>``) made if need be; a file where it or ``artifacts`` goes (a
+    tampered results folder) is an :class:`InputError` naming it instead of ``mkdir``'s traceback."""
+    for path in (folder.parent, folder):
+        if path.exists() and not path.is_dir():
+            raise InputError(path, "", "the folder of the step artifacts (move the file away)",
+                             got=regular_file_problem(path) or "a file")
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
 def write_artifact(results_dir: Path, step_name: str, obj: Any, key: str) -> None:
     """Save ``obj`` as the artifact of ``step_name`` under ``key``; remove earlier-format pickles."""
     folder = artifact_folder(results_dir, step_name)
+    made_folder(folder)
     for suffix in (".json", ".npz"):   # a FIFO or a link is replaced by the new file; a folder is not
         path = folder / f"{STEM}{suffix}"
         if path.is_dir():
@@ -147,9 +159,7 @@ class ArtifactStore:
         self.work = WorkCount()  # artifacts computed / reused (the step timings, workflows/step_timing.py)
 
     def folder(self, step_name: str) -> Path:
-        path = artifact_folder(self.results_dir, step_name)
-        path.mkdir(parents=True, exist_ok=True)
-        return path
+        return made_folder(artifact_folder(self.results_dir, step_name))
 
     def key(self, step: Step, upstream: Mapping[str, str | None], extra: Any = None) -> str:
         """The key of ``step``'s artifact: of its declared inputs, ``upstream`` being the keys of the

@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import io
 import json
+import math
 import os
 import zipfile
 from collections.abc import Mapping
@@ -19,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.lib import format as npy_format
 
 from simulators.regular_file import NotARegularFile, read_regular_bytes
 from surrogates.codec import CodecError, decode, encode
@@ -86,10 +88,31 @@ def load_document(stem: str | Path, document: Mapping[str, Any], allowed: tuple[
         raise CodecError(f"{npz_path.name} does not belong to {npz_path.stem}.json (another save)")
     try:
         with np.load(io.BytesIO(blob), allow_pickle=False) as data:
+            _check_declared_sizes(data.zip)
             arrays = {name: data[name] for name in data.files}
     except (ValueError, OSError, EOFError, zipfile.BadZipFile) as error:
         raise CodecError(f"{npz_path.name}: {str(error)[:120]}") from None
     return decode(document.get("object"), arrays, allowed)
+
+
+def _check_declared_sizes(archive: zipfile.ZipFile) -> None:
+    """Each member's ``.npy`` header states no more bytes than the member holds, the members together
+    at most :data:`MAX_NPZ_BYTES`: numpy allocates the stated shape before reading, so an edited header
+    stating 10**12 values was a MemoryError traceback (or an 8 GB allocation for 10**9)."""
+    total = 0
+    for info in archive.infolist():
+        total += info.file_size
+        if total > MAX_NPZ_BYTES:
+            raise CodecError(f"its arrays hold more than {MAX_NPZ_BYTES >> 20} MB")
+        with archive.open(info) as member:
+            version = npy_format.read_magic(member)
+            if version not in ((1, 0), (2, 0)):
+                raise CodecError(f"{info.filename} is a .npy of version {version}, not 1.0 or 2.0")
+            read_header = npy_format.read_array_header_1_0 if version == (1, 0) else \
+                npy_format.read_array_header_2_0
+            shape, _, dtype = read_header(member)
+        if math.prod(shape) * dtype.itemsize > info.file_size:
+            raise CodecError(f"{info.filename} states shape {shape[:4]} but holds {info.file_size} bytes")
 
 
 def load(stem: str | Path, allowed: tuple[str, ...] = SURFACE_PACKAGES) -> Any:

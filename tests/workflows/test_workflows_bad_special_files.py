@@ -189,3 +189,41 @@ def test_a_study_file_that_is_a_fifo_says_so(tmp_path, capsys):
     os.mkfifo(study)
     line = _one_line(["validate", str(study)], capsys)
     assert "FIFO" in line and "folder" not in line, line
+
+
+def test_an_npz_header_stating_a_huge_shape_is_refused(campaign, capsys):
+    """A consistent json/npz pair whose ``.npy`` header states 10**12 values for 64 bytes of data:
+    numpy allocated the stated shape first (a MemoryError traceback); now refused, step recomputed."""
+    import hashlib
+    import io
+    import json
+    import zipfile
+
+    import numpy as np
+    from numpy.lib import format as npy_format
+
+    study, results = campaign
+    folder = results / "artifacts" / "rsm"
+    with np.load(folder / "artifact.npz") as data:
+        arrays = {name: data[name] for name in data.files}
+    first = next(iter(arrays))
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w") as archive:
+        for name, array in arrays.items():
+            with archive.open(f"{name}.npy", "w") as member:
+                if name == first:
+                    npy_format.write_array_header_1_0(
+                        member, {"descr": "<f8", "fortran_order": False, "shape": (10**12,)})
+                    member.write(bytes(64))
+                else:
+                    npy_format.write_array(member, array)
+    blob = buffer.getvalue()
+    (folder / "artifact.npz").write_bytes(blob)
+    document = json.loads((folder / "artifact.json").read_text())
+    document["npz_sha256"] = hashlib.sha256(blob).hexdigest()
+    (folder / "artifact.json").write_text(json.dumps(document))
+    capsys.readouterr()
+    assert main(["run", str(study), "--results", str(results), "--no-progress", "--until", "rsm"]) == 0
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if "refused" in ln]
+    assert "Traceback" not in err and len(lines) == 1 and "states shape" in lines[0], err

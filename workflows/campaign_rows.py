@@ -50,7 +50,7 @@ def _checked(value: Any, numbers: bool) -> tuple[tuple[str, Any], ...] | None:
     if isinstance(value, str | bytes):
         try:
             value = json.loads(value)
-        except (json.JSONDecodeError, UnicodeDecodeError):
+        except (json.JSONDecodeError, UnicodeDecodeError, RecursionError):   # nested too deeply
             return None
     if not isinstance(value, Mapping) or (numbers and not all(
             isinstance(v, int | float) and not isinstance(v, bool) or v is None for v in value.values())):

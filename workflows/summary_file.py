@@ -60,6 +60,8 @@ def read_summary(results_dir: str | Path) -> dict[str, Any]:
         raise InputError(path, "", _EXPECTED, got=f"a non-UTF-8 byte at offset {error.start}") from None
     except json.JSONDecodeError as error:
         raise InputError(path, "", _EXPECTED, got=str(error)) from None
+    except RecursionError:   # nesting deeper than the parser's recursion limit (a crafted file)
+        raise InputError(path, "", _EXPECTED, got="JSON nested too deeply") from None
     if not isinstance(value, dict):
         raise InputError(path, "", _EXPECTED, got=f"a JSON {type(value).__name__}")
     for section in ("steps", "selections"):

@@ -227,3 +227,28 @@ def test_an_npz_header_stating_a_huge_shape_is_refused(campaign, capsys):
     err = capsys.readouterr().err
     lines = [ln for ln in err.splitlines() if "refused" in ln]
     assert "Traceback" not in err and len(lines) == 1 and "states shape" in lines[0], err
+
+
+@pytest.mark.parametrize("command", [["status"], ["select", "--trade", "0.5"], ["run", "--no-progress"]])
+def test_a_summary_nested_too_deeply_is_one_line(campaign, capsys, command):
+    """200 000 nested lists: ``json.loads`` raised RecursionError (a traceback); the file is kept."""
+    study, results = campaign
+    text = '{"steps": ' + "[" * 200_000 + "]" * 200_000 + "}"
+    (results / "summary.json").write_text(text)
+    line = _one_line([command[0], str(study), "--results", str(results), *command[1:]], capsys)
+    assert "summary.json" in line and "nested too deeply" in line, line
+    assert (results / "summary.json").read_text() == text
+
+
+def test_a_row_nested_too_deeply_is_one_line(campaign, capsys):
+    """A store row whose ``outputs`` is 200 000 nested lists: RecursionError before; now the row's
+    one-line message (the store left as it was)."""
+    import sqlite3
+
+    study, results = campaign
+    with contextlib.closing(sqlite3.connect(results / "campaign.sqlite")) as db:
+        key = db.execute("SELECT key FROM evaluations LIMIT 1").fetchone()[0]
+        db.execute("UPDATE evaluations SET outputs = ? WHERE key = ?", ("[" * 200_000 + "]" * 200_000, key))
+        db.commit()
+    line = _one_line(["export", str(study), "--results", str(results)], capsys)
+    assert "campaign.sqlite" in line and ".outputs" in line, line

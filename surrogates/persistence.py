@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import io
 import json
+import math
 import os
 import zipfile
 from collections.abc import Mapping
@@ -19,13 +20,16 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.lib import format as npy_format
 
+from simulators.regular_file import NotARegularFile, read_regular_bytes
 from surrogates.codec import CodecError, decode, encode
 
 FORMAT = "rotorstudy-data-1"
 #: packages whose classes :func:`load` rebuilds by default (fitted surfaces)
 SURFACE_PACKAGES = ("surrogates.",)
 MAX_JSON_BYTES = 64 * 2**20
+MAX_NPZ_BYTES = 2 * 2**30
 
 
 def paths(stem: str | Path) -> tuple[Path, Path]:
@@ -61,9 +65,9 @@ def read_document(stem: str | Path) -> dict[str, Any]:
     decodes anything); :class:`CodecError` if it is not a file of this format."""
     json_path, _ = paths(stem)
     try:
-        if json_path.stat().st_size > MAX_JSON_BYTES:
-            raise CodecError(f"{json_path.name} is larger than {MAX_JSON_BYTES >> 20} MB")
-        document = json.loads(json_path.read_bytes().decode("utf-8"))
+        document = json.loads(read_regular_bytes(json_path, MAX_JSON_BYTES).decode("utf-8"))
+    except NotARegularFile as error:
+        raise CodecError(f"{json_path.name} is {error}") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as error:
         raise CodecError(f"{json_path.name} is not readable JSON ({type(error).__name__})") from None
     if not isinstance(document, dict) or document.get("format") != FORMAT:
@@ -75,17 +79,40 @@ def load_document(stem: str | Path, document: Mapping[str, Any], allowed: tuple[
     """The object of a document read by :func:`read_document`, with its arrays from ``<stem>.npz``."""
     _, npz_path = paths(stem)
     try:
-        blob = npz_path.read_bytes()
+        blob = read_regular_bytes(npz_path, MAX_NPZ_BYTES)  # a FIFO or /dev/zero: refused, not read
+    except NotARegularFile as error:
+        raise CodecError(f"{npz_path.name} is {error}") from None
     except OSError:
         raise CodecError(f"{npz_path.name} is missing") from None
     if hashlib.sha256(blob).hexdigest() != document.get("npz_sha256"):
         raise CodecError(f"{npz_path.name} does not belong to {npz_path.stem}.json (another save)")
     try:
         with np.load(io.BytesIO(blob), allow_pickle=False) as data:
+            _check_declared_sizes(data.zip)
             arrays = {name: data[name] for name in data.files}
     except (ValueError, OSError, EOFError, zipfile.BadZipFile) as error:
         raise CodecError(f"{npz_path.name}: {str(error)[:120]}") from None
     return decode(document.get("object"), arrays, allowed)
+
+
+def _check_declared_sizes(archive: zipfile.ZipFile) -> None:
+    """Each member's ``.npy`` header states no more bytes than the member holds, the members together
+    at most :data:`MAX_NPZ_BYTES`: numpy allocates the stated shape before reading, so an edited header
+    stating 10**12 values was a MemoryError traceback (or an 8 GB allocation for 10**9)."""
+    total = 0
+    for info in archive.infolist():
+        total += info.file_size
+        if total > MAX_NPZ_BYTES:
+            raise CodecError(f"its arrays hold more than {MAX_NPZ_BYTES >> 20} MB")
+        with archive.open(info) as member:
+            version = npy_format.read_magic(member)
+            if version not in ((1, 0), (2, 0)):
+                raise CodecError(f"{info.filename} is a .npy of version {version}, not 1.0 or 2.0")
+            read_header = npy_format.read_array_header_1_0 if version == (1, 0) else \
+                npy_format.read_array_header_2_0
+            shape, _, dtype = read_header(member)
+        if math.prod(shape) * dtype.itemsize > info.file_size:
+            raise CodecError(f"{info.filename} states shape {shape[:4]} but holds {info.file_size} bytes")
 
 
 def load(stem: str | Path, allowed: tuple[str, ...] = SURFACE_PACKAGES) -> Any:

@@ -20,7 +20,6 @@ import argparse
 import hashlib
 import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -40,14 +39,11 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--nodes", type=int, default=3, help="level-3 nodes along the advance ratio")
     args = parser.parse_args()
-    os.environ.setdefault("ROTORSTUDY_CACHE_DIR", tempfile.mkdtemp(prefix="rotorstudy-cache-"))
     from simulators.rotorcraft.mission_adapter import MissionAdapter
-    from simulators.rotorcraft.rotor.level3 import performance_deck
     from tests.fuselage.test_fuselage_wake_mission import MISSION
+    from tests.hop_mission import reduced_level3_folder
 
-    performance_deck.CORRECTION_NODES = {"cw": 1, "mu": args.nodes, "lc": 1, "mtip": 1}
-    folder = Path(tempfile.mkdtemp(prefix="hop-"))
-    (folder / "hop.yaml").write_text(MISSION)
+    folder = reduced_level3_folder(args.nodes, "hop-", MISSION)
     results = {}
     for wake in ("off", "momentum"):
         numerics = {"decks": True, "rotor_model": "level3", "fuselage_interference": True,

@@ -23,30 +23,12 @@ import dataclasses
 import os
 import re
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-MISSION = """name: hop100
-description: a short 100 kt hop (benchmark)
-origin: {lat_deg: 59.2960, lon_deg: 18.4420, elevation_m: 0}
-payload_kg: 200
-fuel: {initial_guess_kg: 0, reserve_kg: 0, tolerance: 1.0e-4}
-atmosphere: {isa_dev_K: 0}
-turns: {law: bank, max_bank_deg: 30}
-elements:
-  - {id: takeoff, mte: take-off, airspeed_kt: 60, altitude_ft: 500}
-  - id: cruise1
-    mte: cruise
-    airspeed_kt: 100
-    altitude_ft: 500
-    waypoints:
-      - {lat_deg: 59.3960, lon_deg: 18.4420}
-  - {id: land, mte: landing, airspeed_kt: 40}
-"""
 
 CONFIGURATIONS = {
     "file": None,
@@ -97,15 +79,13 @@ def main() -> None:
     parser.add_argument("--nodes", type=int, default=4, help="level-3 nodes along the advance ratio")
     parser.add_argument("--speed-kt", type=float, default=100.0, help="airspeed of the single trim")
     args = parser.parse_args()
-    os.environ.setdefault("ROTORSTUDY_CACHE_DIR", tempfile.mkdtemp(prefix="rotorstudy-cache-"))
     import numpy as np
 
     from simulators.rotorcraft.mission_adapter import MissionAdapter
-    from simulators.rotorcraft.rotor.level3 import performance_deck
+    from tests.hop_mission import hop_mission, reduced_level3_folder
 
-    performance_deck.CORRECTION_NODES = {"cw": 1, "mu": args.nodes, "lc": 1, "mtip": 1}
-    folder = Path(tempfile.mkdtemp(prefix="thesis-config-"))
-    (folder / "hop.yaml").write_text(MISSION)
+    mission = hop_mission(100.0, 500.0, 0.1, payload_kg=200.0, name="hop100")
+    folder = reduced_level3_folder(args.nodes, "thesis-config-", mission)
     results = {}
     for name, options in CONFIGURATIONS.items():
         path = _aircraft_file(folder, options)

@@ -12,25 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.hop_mission import hop_mission
+
 ROOT = Path(__file__).resolve().parents[2]
 
-MISSION = """name: hop
-description: a short low-speed hop (test)
-origin: {lat_deg: 59.2960, lon_deg: 18.4420, elevation_m: 0}
-payload_kg: 0
-fuel: {initial_guess_kg: 0, reserve_kg: 0, tolerance: 1.0e-4}
-atmosphere: {isa_dev_K: 0}
-turns: {law: bank, max_bank_deg: 30}
-elements:
-  - {id: takeoff, mte: take-off, airspeed_kt: 40, altitude_ft: 300}
-  - id: cruise1
-    mte: cruise
-    airspeed_kt: 40
-    altitude_ft: 300
-    waypoints:
-      - {lat_deg: 59.3060, lon_deg: 18.4420}
-  - {id: land, mte: landing, airspeed_kt: 30}
-"""
+MISSION = hop_mission(40.0, 300.0, 0.01)
 
 
 @pytest.fixture(scope="module")

@@ -114,24 +114,19 @@ def test_bad_input_is_one_line_exit_2(tmp_path):
                    "--loads", "level3")
     one_line_error(study("trim", level3_file(tmp_path, CONSISTENCY), "--mass-kg", 2300, "--airspeed-kt", 80,
                          "--rotor", "level3", "--loads", "0.5"), "rotor_level3.flap_modes")
-    path = level3_file(tmp_path, "rotor_level3:\n  sections: leishman_beddoes\n")
-    one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
-                   "rotor_level3.aerofoil", path.name)
-    path = level3_file(tmp_path, "rotor_level3:\n  peters_he_harmonics: 8\n  peters_he_max_power: 6\n")
-    one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
-                   "peters_he_max_power", path.name)
     one_line_error(study("trim", BO105, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3",
                          "--loads", "1.5"), "--loads")
-    path = level3_file(tmp_path, "rotor_level3:\n  flap_modes: 11\n")
-    one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
-                   "flap_modes", path.name)
 
 
-def test_bad_precone_and_kinematics_are_one_line_exit_2(tmp_path):
-    """A pre-cone outside -5..10 deg and an unknown kinematics name: exit 2, one line naming the key."""
-    path = level3_file(tmp_path, "rotor_level3:\n  precone_deg: 25\n")
+@pytest.mark.parametrize(("text", "key"), [
+    ("rotor_level3:\n  sections: leishman_beddoes\n", "rotor_level3.aerofoil"),
+    ("rotor_level3:\n  peters_he_harmonics: 8\n  peters_he_max_power: 6\n", "peters_he_max_power"),
+    ("rotor_level3:\n  flap_modes: 11\n", "flap_modes"),
+    ("rotor_level3:\n  precone_deg: 25\n", "rotor_level3.precone_deg"),      # outside -5..10 deg
+    ("rotor_level3:\n  kinematics: exact\n", "rotor_level3.kinematics"),
+])
+def test_bad_level3_options_of_the_aircraft_file_are_one_line_exit_2(tmp_path, text, key):
+    """A bad level-3 option of the aircraft file: exit 2, one line naming the file and the key."""
+    path = level3_file(tmp_path, text)
     one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
-                   "rotor_level3.precone_deg", path.name)
-    path = level3_file(tmp_path, "rotor_level3:\n  kinematics: exact\n")
-    one_line_error(study("trim", path, "--mass-kg", 2300, "--airspeed-kt", 80, "--rotor", "level3"),
-                   "rotor_level3.kinematics", path.name)
+                   key, path.name)

@@ -12,18 +12,15 @@ from __future__ import annotations
 import io
 import json
 import pickle
-import shutil
-import textwrap
 
 import numpy as np
 import pytest
 
 from surrogates.codec import CodecError, decode, encode
+from tests.finished_campaign import campaign_copy, finished_campaign
 from tests.study_texts import two_objective_study
 from workflows.cli import main
-from workflows.pipeline import RunOptions, run_pipeline
 from workflows.steps.artifacts import canonical_json, inputs_key, read_artifact
-from workflows.study import load_study
 
 STUDY = two_objective_study('crafted', """\
   - {name: doe, step: doe, samples: 24, seed: 4}
@@ -32,7 +29,6 @@ STUDY = two_objective_study('crafted', """\
      anchors_from_optima: false}
   - {name: front_model, step: pareto_model, pareto: front}
 """)
-OPTS = RunOptions(jobs=1, quiet=True, progress=False)
 
 
 class Payload:
@@ -47,19 +43,13 @@ class Payload:
 
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):
-    root = tmp_path_factory.mktemp("crafted")
-    study = root / "study.yaml"
-    study.write_text(textwrap.dedent(STUDY), encoding="utf-8")
-    run_pipeline(load_study(study), root / "results", OPTS)
-    return root
+    return finished_campaign(tmp_path_factory.mktemp("crafted"), STUDY)
 
 
 @pytest.fixture()
 def campaign(base, tmp_path):
     """A fresh copy of the finished campaign: (study file, results folder, marker path)."""
-    shutil.copy(base / "study.yaml", tmp_path / "study.yaml")
-    shutil.copytree(base / "results", tmp_path / "results")
-    return tmp_path / "study.yaml", tmp_path / "results", tmp_path / "MARKER"
+    return (*campaign_copy(base, tmp_path), tmp_path / "MARKER")
 
 
 def _plant_pickle(results, step, marker):

@@ -15,15 +15,13 @@ import shutil
 import signal
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import pytest
 
+from tests.finished_campaign import campaign_copy, finished_campaign
 from tests.study_texts import two_objective_study
 from workflows.cli import main
-from workflows.pipeline import RunOptions, run_pipeline
-from workflows.study import load_study
 
 STUDY = two_objective_study("special", """\
   - {name: doe, step: doe, samples: 12, seed: 4}
@@ -32,24 +30,17 @@ STUDY = two_objective_study("special", """\
      anchors_from_optima: false}
   - {name: front_model, step: pareto_model, pareto: front}
 """)
-OPTS = RunOptions(jobs=1, quiet=True, progress=False)
 REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):
-    root = tmp_path_factory.mktemp("special")
-    study = root / "study.yaml"
-    study.write_text(textwrap.dedent(STUDY), encoding="utf-8")
-    run_pipeline(load_study(study), root / "results", OPTS)
-    return root
+    return finished_campaign(tmp_path_factory.mktemp("special"), STUDY)
 
 
 @pytest.fixture()
 def campaign(base, tmp_path):
-    shutil.copy(base / "study.yaml", tmp_path / "study.yaml")
-    shutil.copytree(base / "results", tmp_path / "results")
-    return tmp_path / "study.yaml", tmp_path / "results"
+    return campaign_copy(base, tmp_path)
 
 
 @contextlib.contextmanager

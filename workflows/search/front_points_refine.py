@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize
 
+from workflows.search.front_points_regression import regression_step
 from workflows.search.sqp import AnalyticDerivatives, BatchedDifferences
 
 
@@ -39,7 +40,9 @@ class PointHooks:
     surfaces)``: the refinement criterion (percent); ``to_unit``/``from_unit``: (n, d) arrays, an
     affine map; ``columns(surfaces, X, names)``: predictions (n, len(names)) of ``names`` only (None:
     from ``predict``); ``gradients(surfaces, X, names)``: their gradients (n, len(names), d) in design
-    units, or None where some surface has no analytic gradient (hook None: forward differences)."""
+    units, or None where some surface has no analytic gradient (hook None: forward differences);
+    ``data()``: every simulation the models may use, designs (n, d) and ``{output: (n,)}`` (needed by
+    ``model="regression"``)."""
 
     simulate: Callable[[np.ndarray], list[dict[str, float] | None]]
     refit: Callable[[], Any]
@@ -50,6 +53,7 @@ class PointHooks:
     log: Callable[[str], None] = lambda message: None
     columns: Callable[[Any, np.ndarray, Sequence[str]], np.ndarray] | None = None
     gradients: Callable[[Any, np.ndarray, Sequence[str]], np.ndarray | None] | None = None
+    data: Callable[[], tuple[np.ndarray, dict[str, np.ndarray]]] | None = None
 
 
 @dataclass
@@ -152,9 +156,35 @@ def _candidates(active: Sequence[PointRefinement], obj: _Objectives, hooks: Poin
     return cands, predicted_gain, probes
 
 
+def _regression_candidates(active: Sequence[PointRefinement], hooks: PointHooks, names: Sequence[str],
+                           signs: np.ndarray, span: np.ndarray) -> tuple[list, list, list]:
+    """Per active point the step of :func:`regression_step` on every simulation (``hooks.data``);
+    a point whose step is its centre (critical for the models) is made inactive and left out."""
+    X, Y = hooks.data()
+    U = hooks.to_unit(np.asarray(X, float))
+    F = np.column_stack([np.asarray(Y[n], float) for n in names]) * signs
+    cands, predicted_gain, kept = [], [], []
+    for p in active:
+        uc = hooks.to_unit(p.x[None])[0]
+        f_centre = np.array([p.simulated[n] for n in names], dtype=float) * signs
+        u, t_model = regression_step(U, F, uc, f_centre, p.reference, span, p.radius)
+        if np.array_equal(u, uc):
+            p.active = False
+            continue
+        kept.append(p)
+        cands.append(hooks.from_unit(u[None])[0])
+        predicted_gain.append(p.t - t_model)
+    return kept, cands, predicted_gain
+
+
 def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], signs: np.ndarray,
-                  span: np.ndarray, hooks: PointHooks, *, threshold_pct: float, sweeps: int) -> int:
-    """Run the sweeps (module docstring) on ``points`` (updated in place); returns the simulations."""
+                  span: np.ndarray, hooks: PointHooks, *, threshold_pct: float, sweeps: int,
+                  model: str = "surfaces") -> int:
+    """Run the sweeps (module docstring) on ``points`` (updated in place); returns the simulations.
+    ``model``: ``surfaces`` (the refitted surfaces, corrected at the centre) or ``regression`` (first-
+    order models of the simulations: :mod:`workflows.search.front_points_regression`; the radius is
+    doubled after a step whose simulated decrease is at least 3/4 of the predicted one, Conn,
+    Scheinberg & Vicente 2009, ch. 10, up to the whole cube)."""
     names = list(objectives)
 
     def objs(values) -> np.ndarray:
@@ -167,7 +197,13 @@ def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], 
             break
         surfaces = hooks.refit()
         obj = _Objectives(hooks, surfaces, names, signs)
-        cands, predicted_gain, probes = _candidates(active, obj, hooks, signs, span, sweep)
+        if model == "regression":
+            active, cands, predicted_gain = _regression_candidates(active, hooks, names, signs, span)
+            probes = [False] * len(active)
+            if not active:
+                break
+        else:
+            cands, predicted_gain, probes = _candidates(active, obj, hooks, signs, span, sweep)
         sims = hooks.simulate(np.array(cands))
         used += len(cands)
         at_cands = hooks.predict(surfaces, np.array(cands))
@@ -192,10 +228,13 @@ def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], 
             if agree and err <= threshold_pct:
                 p.converged, p.active = True, False
                 continue
+            if model == "regression" and accepted and ratio >= 0.75:
+                p.radius = min(2.0 * p.radius, 1.0)
             p.radius = p.radius * 0.5 if ratio < 0.25 else p.radius
             if p.radius < 1e-3:
                 p.active = False
-        hooks.log(f"point refinement sweep {sweep}: {len(cands)} simulated "
-                  f"({'analytic' if obj.analytic else 'forward-difference'} gradients), "
+        how = "regression models" if model == "regression" else (
+            f"{'analytic' if obj.analytic else 'forward-difference'} gradients")
+        hooks.log(f"point refinement sweep {sweep}: {len(cands)} simulated ({how}), "
                   f"{sum(p.converged for p in points)} of {len(points)} points within the threshold")
     return used

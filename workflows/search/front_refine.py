@@ -29,7 +29,10 @@ class FrontRefinement:
     none); ``exclude_above_pct``: simulated points whose RSM error is still above it are excluded
     from the front (None: kept, flagged); ``points``: subproblems of the rounds' fronts (None: the
     step's ``points``; fewer keep the refits' data spread out, and the reported front is then solved
-    again with the step's ``points`` on the reported round's surfaces, ``workflows.steps.pareto``)."""
+    again with the step's ``points`` on the reported round's surfaces, ``workflows.steps.pareto``);
+    ``point_model``: the per-point trust regions' models, ``surfaces`` or ``regression``
+    (:mod:`workflows.search.front_points_regression`); ``point_radius``: their first half-width (unit
+    cube)."""
 
     max_error_pct: float = 0.5
     budget: int = 60
@@ -39,6 +42,8 @@ class FrontRefinement:
     point_sweeps: int = 0
     exclude_above_pct: float | None = None
     points: int | None = None
+    point_model: str = "surfaces"
+    point_radius: float = 0.1
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from workflows.search.verification import refinement_error_pct, rsm_errors_pct
 from workflows.steps.base import StepContext
 from workflows.steps.records import simulated_outputs
 from workflows.steps.refit import krg_nuggets, refit_with_step
+from workflows.steps.surrogate import training_data
 
 
 def _hooks(ctx: StepContext, step: str, o, surfaces, sweeps: Progress) -> PointHooks:
@@ -39,7 +40,15 @@ def _hooks(ctx: StepContext, step: str, o, surfaces, sweeps: Progress) -> PointH
         error=error, to_unit=ctx.space.to_unit, from_unit=ctx.space.from_unit,
         log=lambda message: ctx.log(f"{step}: {message}"),
         columns=lambda s, X, names: s.predict_matrix(np.asarray(X, float), names),
-        gradients=_gradients)
+        gradients=_gradients, data=lambda: _simulations(ctx, o, step))
+
+
+def _simulations(ctx: StepContext, o, step: str):
+    """Every simulation the refits use (the surrogate step's data and this computation of the step):
+    designs and outputs, for the regression models of the per-point trust regions."""
+    data = (*ctx.study.step(o.search.surrogate).options.data, step)
+    X, Y, _ = training_data(ctx, data, tuple(o.objectives))
+    return X, Y
 
 
 def _gradients(surfaces, X, names):
@@ -68,8 +77,12 @@ def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[st
         err = front_errors(saved, [i], [sim], [rec.status], saved["surfaces"], r.outputs)[0]
         if err > r.max_error_pct:
             pred = {n: float(v[i]) for n, v in saved["predicted"].items()}
-            ref = np.array([sim[n] for n in o.objectives]) * sign
-            points.append(PointRefinement(i, np.asarray(saved["X"][i], float), pred, sim, err, ref))
+            own = np.array([sim[n] for n in o.objectives]) * sign
+            # regression: the point's own NBI line (its predicted objectives lie on it), so that a
+            # point far above the front first descends onto its line, keeping the front's spread
+            ref = np.array([pred[n] for n in o.objectives]) * sign if r.point_model == "regression" else own
+            points.append(PointRefinement(i, np.asarray(saved["X"][i], float), pred, sim, err, ref,
+                                          radius=r.point_radius, t=float(np.max((own - ref) / span))))
     if not points:
         return {**saved, "point_refinement": [], "point_simulations": 0}
     before = {p.index: p.error_pct for p in points}
@@ -77,7 +90,7 @@ def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[st
     sweeps = ctx.progress(r.point_sweeps, f"{step}:point sweeps", unit="sweep")
     try:
         used = refine_points(points, o.objectives, sign, span, _hooks(ctx, step, o, surfaces, sweeps),
-                             threshold_pct=r.max_error_pct, sweeps=r.point_sweeps)
+                             threshold_pct=r.max_error_pct, sweeps=r.point_sweeps, model=r.point_model)
     finally:
         sweeps.close()
     X = np.array(saved["X"], dtype=float)

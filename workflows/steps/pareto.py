@@ -342,6 +342,8 @@ def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[st
         "stalled": saved.get("stalled", False),
         "reported_round": saved.get("reported_round"),
         "point_sweeps": r.point_sweeps,
+        "point_model": r.point_model,
+        "point_radius": r.point_radius,
         "exclude_above_pct": r.exclude_above_pct,
         "point_refinement": saved.get("point_refinement"),
         "point_simulations": saved.get("point_simulations"),

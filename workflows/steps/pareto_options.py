@@ -72,6 +72,10 @@ class FrontRefinementSchema(StepOptions):
         = FrontRefinement.point_sweeps
     exclude_above_pct: Annotated[real(gt=0.0), Expected("a positive percentage or null")] | None = None
     points: Annotated[integer(ge=3), Expected("an integer >= 3 (the rounds' subproblems)")] | None = None
+    point_model: Annotated[Literal["surfaces", "regression"], Expected("surfaces or regression")] \
+        = FrontRefinement.point_model
+    point_radius: Annotated[real(gt=0.0, le=1.0), Expected("a number in (0, 1] (unit cube)")] \
+        = FrontRefinement.point_radius
 
     @model_validator(mode="before")
     @classmethod
@@ -92,7 +96,8 @@ class FrontRefinementSchema(StepOptions):
     def refinement(self, verify: int) -> FrontRefinement:
         per_round = verify if self.per_round is None else None if self.per_round == "all" else self.per_round
         return FrontRefinement(self.max_error_pct, self.budget, per_round, self.outputs, self.nugget,
-                               self.point_sweeps, self.exclude_above_pct, self.points)
+                               self.point_sweeps, self.exclude_above_pct, self.points, self.point_model,
+                               self.point_radius)
 
 
 class ParetoSchema(SearchSchema):

@@ -1,0 +1,51 @@
+"""The step of a front point's trust region from linear regression models of the simulations, for
+surfaces that are wrong around the front (``refine: {point_model: regression}``).
+
+A global interpolant can be wrong in its gradient at the front, not only in its value: on the
+14-variable ZDT3 problem a cubic RBF of 200 samples aliases the oscillating term sin(10 pi x1) onto
+other variables and puts x4 at its upper bound along the whole front (docs/search.md, session 9). A
+zero-order correction (the surfaces shifted to the centre's simulation, :mod:`front_points_refine`)
+keeps that wrong gradient. Here each objective is modelled, as in derivative-free trust-region
+methods, by a first-order model built from the simulations themselves (Conn, Scheinberg & Vicente,
+"Introduction to Derivative-Free Optimization", SIAM 2009, ch. 4.4 regression models and ch. 10):
+``m_j(x) = s_j(c) + g_j . (x - c)``, which interpolates the centre's simulation ``s(c)``, with the
+gradient ``g_j`` the weighted least-squares slope over every simulation (weights ``1 / (1 + d /
+d_max)`` of the distance ``d`` to the centre in the unit cube: the nearer designs count more, the
+whole sample keeps the estimate determined in all directions). The Pascoletti-Serafini step (the
+point's reference ``r``, direction to the utopia; Pascoletti & Serafini 1984) on these models,
+``min_dx max_j (s_j(c) - r_j + g_j . dx) / span_j`` in the box of half-width ``radius`` and the
+bounds, is a linear programme (solved by HiGHS, deterministic). Its optimal value is the model's
+predicted ``t``; when it predicts no decrease the centre is critical for the models (no step)."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import linprog
+
+
+def regression_gradients(U: np.ndarray, F: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """Weighted least-squares slopes (k, d) of the columns of ``F`` (n, k) over the designs ``U``
+    (n, d, unit cube) around ``centre`` (module docstring); needs n > d."""
+    dist = np.linalg.norm(U - centre, axis=1)
+    w = 1.0 / (1.0 + dist / max(float(dist.max()), 1e-12))
+    A = np.column_stack([np.ones(len(U)), U - centre]) * w[:, None]
+    coef = np.linalg.lstsq(A, F * w[:, None], rcond=None)[0]
+    return coef[1:].T
+
+
+def regression_step(U: np.ndarray, F: np.ndarray, centre: np.ndarray, f_centre: np.ndarray,
+                    reference: np.ndarray, span: np.ndarray, radius: float) -> tuple[np.ndarray, float]:
+    """The trust-region candidate (unit cube) and the models' ``t`` there (module docstring).
+    ``U``, ``F``: every simulation (designs in the unit cube, minimised objectives); ``f_centre``: the
+    centre's simulated objectives; ``reference``: the point's PS reference. Returns the centre itself
+    and its ``t`` when the linear programme finds no decrease or fails."""
+    G = regression_gradients(U, F, centre) / span[:, None]
+    b = (f_centre - reference) / span
+    t_centre = float(np.max(b))
+    n = centre.size
+    lo, hi = np.maximum(-radius, -centre), np.minimum(radius, 1.0 - centre)
+    res = linprog(np.r_[np.zeros(n), 1.0], A_ub=np.column_stack([G, -np.ones(len(b))]), b_ub=-b,
+                  bounds=[*zip(lo, hi, strict=True), (None, None)], method="highs")
+    if res.status != 0 or res.x[n] >= t_centre - 1e-12:
+        return centre.copy(), t_centre
+    return np.clip(centre + res.x[:n], 0.0, 1.0), float(res.x[n])

@@ -9,12 +9,16 @@ keeps that wrong gradient. Here each objective is modelled, as in derivative-fre
 methods, by a first-order model built from the simulations themselves (Conn, Scheinberg & Vicente,
 "Introduction to Derivative-Free Optimization", SIAM 2009, ch. 4.4 regression models and ch. 10):
 ``m_j(x) = s_j(c) + g_j . (x - c)``, which interpolates the centre's simulation ``s(c)``, with the
-gradient ``g_j`` the weighted least-squares slope over every simulation (weights ``1 / (1 + d /
-d_max)`` of the distance ``d`` to the centre in the unit cube: the nearer designs count more, the
-whole sample keeps the estimate determined in all directions). The Pascoletti-Serafini step (the
-point's reference ``r``, direction to the utopia; Pascoletti & Serafini 1984) on these models,
-``min_dx max_j (s_j(c) - r_j + g_j . dx) / span_j`` in the box of half-width ``radius`` and the
-bounds, is a linear programme (solved by HiGHS, deterministic). Its optimal value is the model's
+gradient ``g_j`` the weighted least-squares slope over every simulation, a locally weighted
+regression (Cleveland & Devlin, J. Am. Stat. Assoc. 83, 1988) with the weights ``1 / (1 + (d /
+d_med)^2)`` of the distance ``d`` to the centre in the unit cube (half weight at the median distance
+``d_med``: the nearer designs count more, and the whole sample keeps the estimate determined in all
+directions, where the trust region alone would hold too few simulations for a 14-variable slope).
+The Pascoletti-Serafini step (Pascoletti & Serafini 1984) on these models, ``min_dx max_j (s_j(c) -
+r_j + g_j . dx) / span_j`` in the box of half-width ``radius`` and the bounds, with the reference
+``r`` the point's predicted objectives (on its NBI quasi-normal line, whose direction in normalised
+objectives is this ``max``'s: the step is the NBIm subproblem of the point's weight vector on the
+models), is a linear programme (solved by HiGHS, deterministic). Its optimal value is the models'
 predicted ``t``; when it predicts no decrease the centre is critical for the models (no step)."""
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ def regression_gradients(U: np.ndarray, F: np.ndarray, centre: np.ndarray) -> np
     """Weighted least-squares slopes (k, d) of the columns of ``F`` (n, k) over the designs ``U``
     (n, d, unit cube) around ``centre`` (module docstring); needs n > d."""
     dist = np.linalg.norm(U - centre, axis=1)
-    w = 1.0 / (1.0 + dist / max(float(dist.max()), 1e-12))
+    w = 1.0 / (1.0 + (dist / max(float(np.median(dist)), 1e-12)) ** 2)
     A = np.column_stack([np.ones(len(U)), U - centre]) * w[:, None]
     coef = np.linalg.lstsq(A, F * w[:, None], rcond=None)[0]
     return coef[1:].T

@@ -1,7 +1,10 @@
 """Front quality at equal and unequal simulation budgets: the hypervolume (and IGD) of the simulated,
 non-dominated fronts of
 
-(a) ours: DOE + RBF surfaces + NBI + front refinement (every front point simulated per round),
+(a) ours: DOE + RBF surfaces + NBI + front refinement (every front point simulated per round) + the
+    per-point trust regions on regression models of the simulations (``point_sweeps: 6,
+    point_model: regression, point_radius: 1.0``; ``(a0)``: without them, main's options before
+    session 9),
 (b) pymoo NSGA-II run directly on the simulator with 1x, 5x and 25x our simulations,
 (c) NSGA-II on the surfaces (``method: nsga2``), verified and refined like (a),
 
@@ -44,8 +47,10 @@ from workflows.search.indicators import hypervolume, igd  # noqa: E402
 from workflows.search.nbi import nondominated  # noqa: E402
 from workflows.study import load_study  # noqa: E402
 
+POINTS = "point_sweeps: 6, point_model: regression, point_radius: 1.0"   # the per-point trust regions
 
-def study_text(name: str, dim: int, doe: int, budget: int, method: str) -> str:
+
+def study_text(name: str, dim: int, doe: int, budget: int, method: str, points: str = POINTS) -> str:
     names = [f"x{i + 1}" for i in range(dim)]
     lines = [
         f"name: {name}-{method}",
@@ -60,16 +65,17 @@ def study_text(name: str, dim: int, doe: int, budget: int, method: str) -> str:
         f"  - {{name: doe, step: doe, samples: {doe}, seed: 1}}",
         "  - {name: rsm, step: surrogate, data: doe, method: rbf}",
         "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 21, verify: 21, "
-        f"method: {method}, refine: {{budget: {budget}, per_round: all}}}}",
+        f"method: {method}, refine: {{budget: {budget}, per_round: all{', ' + points if points else ''}}}}}",
     ]
     return "\n".join(lines) + "\n"
 
 
-def surrogate_front(name: str, dim: int, doe: int, budget: int, method: str):
-    """Simulated non-dominated front and the simulation count of the pipeline with ``method``."""
+def surrogate_front(name: str, dim: int, doe: int, budget: int, method: str, points: str = POINTS):
+    """Simulated non-dominated front and the simulation count of the pipeline with ``method`` (and the
+    per-point trust regions ``points``, empty: none)."""
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "study.yaml"
-        path.write_text(study_text(name, dim, doe, budget, method))
+        path.write_text(study_text(name, dim, doe, budget, method, points))
         (Path(tmp) / "front_problems.py").write_text((HERE / "front_problems.py").read_text())
         run_pipeline(load_study(path), Path(tmp) / "r", RunOptions(jobs=1, quiet=True, progress=False))
         with Campaign(Path(tmp) / "r") as c:
@@ -173,9 +179,11 @@ def main() -> None:
         ref = fp.true_front(name)
         utopia, nadir = ref.min(axis=0), ref.max(axis=0)
         rows = {}
-        for label, method in (("(a) ours: NBI + refine", "nbi"), ("(c) NSGA-II on surfaces", "nsga2")):
+        for label, method, points in (("(a) ours: NBI + refine", "nbi", POINTS),
+                                      ("(a0) NBI + refine only", "nbi", ""),
+                                      ("(c) NSGA-II on surfaces", "nsga2", POINTS)):
             t = time.perf_counter()
-            F, n = surrogate_front(name, args.dim, args.doe, args.budget, method)
+            F, n = surrogate_front(name, args.dim, args.doe, args.budget, method, points)
             rows[label] = (n, hypervolume(F, utopia, nadir), igd(F, ref, utopia, nadir),
                            time.perf_counter() - t)
         n_ours = rows["(a) ours: NBI + refine"][0]

@@ -13,6 +13,7 @@ directly on the same function with five times the step's simulations (seeded: de
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from pymoo.algorithms.moo.nsga2 import NSGA2
 from pymoo.core.problem import Problem
 from pymoo.optimize import minimize
@@ -25,6 +26,7 @@ from workflows.study import load_study
 
 MODEL = '''
 import numpy as np
+import pytest
 
 def evaluate(design):
     x = np.array([design[f"x{i + 1}"] for i in range(14)])
@@ -96,3 +98,34 @@ def test_zdt3_14_front_reaches_the_disconnected_front(tmp_path):
     # at least the hypervolume of NSGA-II run on the function itself with 5x the simulations
     res = minimize(Direct(), NSGA2(pop_size=40), ("n_eval", 5 * len(sims)), seed=1, verbose=False)
     assert hypervolume(F[nondominated(F)], utopia, nadir) >= hypervolume(res.F, utopia, nadir)
+
+
+def test_regression_step_on_linear_objectives():
+    """On linear objectives the weighted regression is exact (any weights) and the linear programme's
+    step is the analytic one: f1 = u1, f2 = 1 - u1 + 2 u2 from the centre (0.5, 0.5) with reference
+    f(centre) and radius 0.2: decreasing u2 lowers f2 alone, so u2 -> 0.3, and t = max(du1, -du1 +
+    2 du2) / span is least at du1 = (2 du2) / 2 = -0.2: t = -0.2 (span 1)."""
+    from workflows.search.front_points_regression import regression_gradients, regression_step
+
+    U = np.random.default_rng(3).uniform(size=(40, 2))
+    F = np.column_stack([U[:, 0], 1 - U[:, 0] + 2 * U[:, 1]])
+    c = np.array([0.5, 0.5])
+    assert np.allclose(regression_gradients(U, F, c), [[1.0, 0.0], [-1.0, 2.0]], atol=1e-12)
+    fc = np.array([0.5, 1.5])
+    u, t = regression_step(U, F, c, fc, fc, np.ones(2), 0.2)
+    assert t == pytest.approx(-0.2, abs=1e-9)
+    assert u[1] == pytest.approx(0.3, abs=1e-9) and u[0] == pytest.approx(0.3, abs=1e-9)
+
+
+@pytest.mark.parametrize("good, bad, key", [
+    ("point_model: regression", "point_model: bogus", "point_model"),
+    ("point_radius: 1.0", "point_radius: 0", "point_radius"),
+    ("point_radius: 1.0", "point_radius: 1.5", "point_radius"),
+])
+def test_bad_point_options(tmp_path, good, bad, key):
+    from simulators.errors import InputError
+
+    path = study(tmp_path)
+    path.write_text(path.read_text().replace(good, bad), encoding="utf-8")
+    with pytest.raises(InputError, match=f"pipeline.front.refine.{key}"):
+        load_study(path)

@@ -18,7 +18,11 @@ a probe is simulated instead, a design drawn (seeded by the point's index and th
 the radius of the centre: when the surfaces predict it within the threshold, they are right around
 the centre and the centre is the point, validated (``converged``, its error the probe's); a probe
 that beats the centre becomes the centre. All points
-advance together in sweeps (one refit and one batch of simulations per sweep), at most ``sweeps``."""
+advance together in sweeps (one refit and one batch of simulations per sweep), at most ``sweeps``.
+With ``model="regression"`` the candidate comes instead from first-order regression models of the
+simulations (:mod:`workflows.search.front_points_regression`), for surfaces whose gradient is wrong
+at the front; the point's reference is then its predicted objectives (its NBI line), and the radius
+also grows after a good step."""
 
 from __future__ import annotations
 

@@ -9,9 +9,12 @@ front points, evenly spread and including both ends, to simulate; default 5; 0: 
 ``optimise`` steps of the same objectives instead of new hybrid searches.
 
 ``refine``: ``false`` (default), ``true`` or a mapping ``{max_error_pct: 0.5, budget: 60, per_round:
-all, outputs: [...], nugget: 1e-5, point_sweeps: 0, exclude_above_pct: null}``: the infill loop of
-docs/search.md on the front (:mod:`workflows.search.front_refine`), then per-point trust regions on the
-points still above the threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`);
+all, outputs: [...], nugget: 1e-5, point_sweeps: 0, point_model: surfaces, point_radius: 0.1,
+exclude_above_pct: null}``: the infill loop of docs/search.md on the front
+(:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
+threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`; ``point_model: regression``:
+their models are regressions of the simulations, :mod:`workflows.search.front_points_regression`;
+``point_radius``: their first half-width in the unit cube);
 ``exclude_above_pct``: simulated points still above that RSM error are excluded (default: kept and
 flagged); ``points``: the subproblems of the rounds' fronts (default: the step's ``points``; with fewer,
 the reported front is solved again with the step's ``points`` on the reported round's surfaces and its

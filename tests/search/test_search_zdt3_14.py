@@ -71,6 +71,7 @@ def study(tmp_path):
         "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 21, verify: 21,",
         "     refine: {budget: 42, per_round: all, point_sweeps: 6, point_model: regression,",
         "              point_radius: 1.0}}",
+        "  - {name: front_model, step: pareto_model, pareto: front}",
     ]
     path = tmp_path / "study.yaml"
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
@@ -88,10 +89,14 @@ def test_zdt3_14_front_reaches_the_disconnected_front(tmp_path):
                      if p["excluded"] is None and p.get("simulated")])
     # the f1 = 0 end of the front is the design with x2..x14 = 0: f2 = g = 1 (main: 1.95)
     assert abs(kept[np.argmin(kept[:, 0]), 1] - 1.0) <= 0.02
-    # on and along the analytic front (main: IGD 0.33, hypervolume 0.25 of the true front's 0.727)
-    assert igd(kept, ref, utopia, nadir) <= 0.05
-    hv_kept = hypervolume(kept, utopia, nadir)
-    assert hv_kept >= 0.85 * hypervolume(ref, utopia, nadir)
+    # no kept point dominates another: the kept points are the step's non-dominated simulations
+    for i, f in enumerate(kept):
+        others = np.delete(kept, i, axis=0)
+        assert not np.any(np.all(others <= f, axis=1) & np.any(others < f, axis=1))
+    # on and along the analytic front (main: IGD 0.32, hypervolume 0.26 of the true front's 0.727)
+    assert igd(kept, ref, utopia, nadir) <= 0.04
+    assert hypervolume(kept, utopia, nadir) >= 0.93 * hypervolume(ref, utopia, nadir)
+    assert steps["front_model"]["fitted_on"] == "simulations"
     with Campaign(results) as c:
         sims = [r for r in c.records() if r.status == "ok"]
     F = np.array([[r.outputs["f1"], r.outputs["f2"]] for r in sims])

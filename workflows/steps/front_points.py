@@ -12,6 +12,7 @@ import numpy as np
 from workflows.progress import Progress
 from workflows.search.front_points_refine import PointHooks, PointRefinement, refine_points
 from workflows.search.front_refine import front_errors
+from workflows.search.nbi import nondominated
 from workflows.search.verification import refinement_error_pct, rsm_errors_pct
 from workflows.steps.base import StepContext
 from workflows.steps.records import simulated_outputs
@@ -108,5 +109,30 @@ def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[st
                        "error_before_pct": before[p.index],
                        "error_after_pct": p.error_pct if np.isfinite(p.error_pct) else None,
                        "steps": p.steps})
-    return {**saved, "X": X, "F": F, "predicted": predicted, "point_refinement": report,
-            "point_simulations": used}
+    out = {**saved, "X": X, "F": F, "predicted": predicted, "point_refinement": report,
+           "point_simulations": used}
+    return _add_nondominated(ctx, o, out, sign) if r.point_model == "regression" else out
+
+
+def _add_nondominated(ctx, o, saved: dict[str, Any], sign: np.ndarray) -> dict[str, Any]:
+    """``saved`` with every simulation of this computation of the step that no other of them dominates
+    and that is not a front point appended as a (simulated, verified) front point, its predictions
+    from the reported surfaces; ``point_front_additions`` counts them. With regression models a trust
+    region's candidate can land on the front without lowering its own point's ``t`` (beside its NBI
+    line): it is rejected as a step, yet it is a non-dominated simulation a designer should see."""
+    recs = [rec for rec in ctx.own() if rec.status == "ok" and all(n in rec.outputs for n in o.objectives)]
+    if not recs:
+        return {**saved, "point_front_additions": 0}
+    S = np.array([[float(rec.outputs[n]) for n in o.objectives] for rec in recs]) * sign
+    X = np.asarray(saved["X"], dtype=float)
+    new = [ctx.space.as_vector(rec.design) for rec, keep in zip(recs, nondominated(S), strict=True) if keep]
+    new = [x for x in new if not np.any(np.all(np.abs(X - x) <= 1e-12 * (1 + np.abs(x)), axis=1))]
+    if not new:
+        return {**saved, "point_front_additions": 0}
+    Xn = np.array(new, dtype=float)
+    pred = saved["surfaces"].predict(Xn)
+    predicted = {n: list(v) + [float(y) for y in pred[n]] for n, v in saved["predicted"].items()}
+    F = np.vstack([np.asarray(saved["F"], dtype=float), np.column_stack([pred[n] for n in o.objectives])])
+    verified = list(saved.get("verified", [])) + list(range(len(X), len(X) + len(Xn)))
+    return {**saved, "X": np.vstack([X, Xn]), "F": F, "predicted": predicted, "verified": verified,
+            "point_front_additions": len(Xn)}

@@ -350,6 +350,7 @@ def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[st
         "exclude_above_pct": r.exclude_above_pct,
         "point_refinement": saved.get("point_refinement"),
         "point_simulations": saved.get("point_simulations"),
+        "point_front_additions": saved.get("point_front_additions"),
         "round_points": r.points,
         "final_simulations": saved.get("final_simulations"),
     }

@@ -157,6 +157,7 @@ class FrontRefinementSummary:
     exclude_above_pct: float | None = omitted_if_none()
     point_refinement: list[PointRefinementRecord] | None = omitted_if_none()
     point_simulations: int | None = omitted_if_none()
+    point_front_additions: int | None = omitted_if_none()
     round_points: int | None = omitted_if_none()
     final_simulations: int | None = omitted_if_none()
 

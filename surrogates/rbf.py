@@ -16,6 +16,7 @@ import numpy as np
 from scipy.interpolate import RBFInterpolator
 from scipy.spatial.distance import cdist
 
+from surrogates import rbf_predictor
 from surrogates.rbf_gradient import gradient_available, rbf_gradient
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
@@ -109,9 +110,10 @@ class RBFSurface(Surface):
         return type(self)(**self.get_params()).fit(X, y)
 
     def predict(self, X: np.ndarray) -> np.ndarray:
-        """Predicted outputs at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``."""
+        """Predicted outputs at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``
+        (scipy's interpolant, evaluated by :mod:`surrogates.rbf_predictor`: the same to the bit)."""
         u = to_unit(X, self.lower_, self.upper_)
-        return self.model_(u)
+        return rbf_predictor.predict(self.model_, u)
 
     @property
     def gradient_available(self) -> bool:

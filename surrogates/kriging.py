@@ -275,6 +275,12 @@ class KrigingSurface(Surface):
         return all(p is not None for p in self.predictors_)
 
     @property
+    def predicts_without_gil(self) -> bool:
+        """Whether ``predict`` is numpy arithmetic only (the batch predictor), worth a thread of its
+        own beside another surface (:mod:`surrogates.parallel_predict`)."""
+        return self.batch_predicted
+
+    @property
     def gradient_available(self) -> bool:
         """A single-output surface whose batch predictor has the gradient (``constant`` / ``linear``
         regression), or one predicted through SMT (its ``predict_derivatives``)."""

@@ -116,6 +116,12 @@ class RBFSurface(Surface):
         return rbf_predictor.predict(self.model_, u)
 
     @property
+    def predicts_without_gil(self) -> bool:
+        """Whether ``predict`` is numpy and cdist arithmetic only (:mod:`surrogates.rbf_predictor`),
+        worth a thread of its own beside another surface (:mod:`surrogates.parallel_predict`)."""
+        return rbf_predictor.exact(self.model_)
+
+    @property
     def gradient_available(self) -> bool:
         """A single-output interpolant without neighbour restriction (:mod:`surrogates.rbf_gradient`)."""
         return self.y_.ndim == 1 and gradient_available(getattr(self, "model_", None))

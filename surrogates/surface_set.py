@@ -16,6 +16,7 @@ import numpy as np
 from surrogates.kriging import KrigingSurface
 from surrogates.kriging_distances import shared_distances
 from surrogates.kriging_starts import fit_searches, searched
+from surrogates.parallel_predict import predict_columns
 from surrogates.rbf import RBFSurface
 from surrogates.surface import Surface
 from surrogates.threads import prediction_threads, training_threads
@@ -208,8 +209,7 @@ class SurfaceSet:
         if not names:
             return np.zeros((X.shape[0], 0))
         with prediction_threads():  # once for the batch, not per surface (surrogates.threads)
-            return np.column_stack([np.asarray(self.surfaces_[n].predict(X), dtype=float).ravel()
-                                    for n in names])
+            return np.column_stack(predict_columns([self.surfaces_[n] for n in names], X))
 
     def gradients_available(self, names: tuple[str, ...] | list[str]) -> bool:
         """Whether every surface of ``names`` has an analytic gradient (``Surface.gradient_available``)."""

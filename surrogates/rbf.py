@@ -13,11 +13,11 @@ from __future__ import annotations
 from itertools import combinations_with_replacement
 
 import numpy as np
-from scipy.interpolate import RBFInterpolator
 from scipy.spatial.distance import cdist
 
 from surrogates import rbf_predictor
 from surrogates.rbf_gradient import gradient_available, rbf_gradient
+from surrogates.rbf_systems import interpolator
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
 from surrogates.threads import training_threads
@@ -94,7 +94,7 @@ class RBFSurface(Surface):
             self._interpolate()
 
     def _interpolate(self) -> None:
-        self.model_ = RBFInterpolator(
+        self.model_ = interpolator(  # scipy's RBFInterpolator (surrogates.rbf_systems)
             self.X_unit_, self.y_, kernel=self.kernel, epsilon=self._epsilon(), degree=self.degree,
             smoothing=self.smoothing,
         )

@@ -18,6 +18,7 @@ from surrogates.kriging_distances import shared_distances
 from surrogates.kriging_starts import fit_searches, searched
 from surrogates.parallel_predict import predict_columns
 from surrogates.rbf import RBFSurface
+from surrogates.rbf_systems import shared_rbf_systems
 from surrogates.surface import Surface
 from surrogates.threads import prediction_threads, training_threads
 from surrogates.validation import ValidationReport, leave_one_out
@@ -243,7 +244,8 @@ class SurfaceSet:
         new = SurfaceSet(methods=self.methods, options=self.options, lower=self.lower, upper=self.upper,
                          share=self.share)
         new.outputs_ = tuple(self.methods)
-        with shared_distances():  # the Kriging trainings on the same designs: their distances once
+        # the Kriging trainings on the same designs: their distances once; the RBFs: one LU
+        with shared_distances(), shared_rbf_systems():
             new.surfaces_ = {
                 name: self.surfaces_[name].refit(
                     X,

@@ -28,7 +28,7 @@ from surrogates.threads import prediction_threads
 #: batches of fewer designs are predicted one surface after the other
 MIN_ROWS = 32
 _POOL: ThreadPoolExecutor | None = None
-_POOL_PID: int | None = None
+_POOL_KEY: tuple[int, int] | None = None  # (process id, threads) the pool was made for
 
 
 def prediction_threads_wanted() -> int:
@@ -45,10 +45,12 @@ def prediction_threads_wanted() -> int:
 
 def _pool(workers: int) -> ThreadPoolExecutor:
     """One pool per process (a forked child makes its own), ``workers`` threads besides the caller."""
-    global _POOL, _POOL_PID
-    if _POOL is None or _POOL_PID != os.getpid() or _POOL._max_workers != workers:
+    global _POOL, _POOL_KEY
+    if _POOL is None or _POOL_KEY != (os.getpid(), workers):
+        if _POOL is not None and _POOL_KEY is not None and _POOL_KEY[0] == os.getpid():
+            _POOL.shutdown(wait=False)  # another thread count asked for: the old threads end
         _POOL = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="surface-predict")
-        _POOL_PID = os.getpid()
+        _POOL_KEY = (os.getpid(), workers)
     return _POOL
 
 

@@ -13,10 +13,11 @@ from __future__ import annotations
 from itertools import combinations_with_replacement
 
 import numpy as np
-from scipy.interpolate import RBFInterpolator
 from scipy.spatial.distance import cdist
 
+from surrogates import rbf_predictor
 from surrogates.rbf_gradient import gradient_available, rbf_gradient
+from surrogates.rbf_systems import interpolator
 from surrogates.scaling import to_unit
 from surrogates.surface import Surface
 from surrogates.threads import training_threads
@@ -93,7 +94,7 @@ class RBFSurface(Surface):
             self._interpolate()
 
     def _interpolate(self) -> None:
-        self.model_ = RBFInterpolator(
+        self.model_ = interpolator(  # scipy's RBFInterpolator (surrogates.rbf_systems)
             self.X_unit_, self.y_, kernel=self.kernel, epsilon=self._epsilon(), degree=self.degree,
             smoothing=self.smoothing,
         )
@@ -109,9 +110,16 @@ class RBFSurface(Surface):
         return type(self)(**self.get_params()).fit(X, y)
 
     def predict(self, X: np.ndarray) -> np.ndarray:
-        """Predicted outputs at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``."""
+        """Predicted outputs at designs ``X`` (n, d): shape (n,) or (n, m) like the training ``y``
+        (scipy's interpolant, evaluated by :mod:`surrogates.rbf_predictor`: the same to the bit)."""
         u = to_unit(X, self.lower_, self.upper_)
-        return self.model_(u)
+        return rbf_predictor.predict(self.model_, u)
+
+    @property
+    def predicts_without_gil(self) -> bool:
+        """Whether ``predict`` is numpy and cdist arithmetic only (:mod:`surrogates.rbf_predictor`),
+        worth a thread of its own beside another surface (:mod:`surrogates.parallel_predict`)."""
+        return rbf_predictor.exact(self.model_)
 
     @property
     def gradient_available(self) -> bool:

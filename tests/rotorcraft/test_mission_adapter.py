@@ -66,8 +66,11 @@ def test_baseline_meets_table_7_5_targets(name, baselines, thesis_tables):
     assert out["nox_kg"] == pytest.approx(ref["nox_kg"], rel=0.30)
 
 
-@pytest.mark.xfail(strict=True, reason="known miss, docs/validation.md: our Bo105 burns 21-24 % less fuel "
-                                       "than the thesis (public operator data support ours); no calibration")
+# raises=AssertionError: only the fuel comparison may fail; a missing thesis table (the fixture's
+# failure) or a broken adapter is an error, not the expected miss
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="known miss, docs/validation.md: our Bo105 burns 21-24 % less fuel "
+                          "than the thesis (public operator data support ours); no calibration")
 @pytest.mark.parametrize("name", ["police", "passenger"])
 def test_baseline_fuel_meets_the_10_percent_target_of_table_7_5(name, baselines, thesis_tables):
     ref = thesis_tables["chapter7"]["baseline_outputs"][name]

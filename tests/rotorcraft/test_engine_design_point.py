@@ -1,9 +1,12 @@
 """Design points against the thesis' engine tables (Goulos 2012, Table 6.2 Turmo IVC, Table 7.2 250-C20B).
 
-The component efficiencies and the NGV cooling fraction of the engine files were calibrated to these
-tables (``design_point.calibrate``), so matching the calibrated figures (power, SFC) is a calibration
-check, named so; the cycle figures that were not calibration targets (OPR, SOT, mass flow, FAR) are
-independent checks of the cycle model."""
+Calibration and consistency checks, not independent ones: the component efficiencies and the NGV
+cooling fraction of the engine files were calibrated to these tables (``design_point.calibrate``) so
+that power, SFC and the combustor FAR come out as tabulated, and OPR (the compressors' pressure
+ratios), SOT and the air mass flow are inputs of the engine files (``design_point``, ``compressors``)
+read back through the cycle. They fail when the cycle, the files or the calibration drift apart. The
+independent checks of the engine model are the off-design trends against the thesis' sections 6.3.4
+and 6.3.5 (``test_engine_off_design.py``) and the gas properties (``test_engine_gas_properties.py``)."""
 
 from pathlib import Path
 

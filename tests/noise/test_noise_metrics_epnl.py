@@ -34,6 +34,18 @@ def test_records_between_10_db_down_points_all_count():
     assert epnl.duration_correction_db(pnlt2, 0.5) == pytest.approx(expected)
 
 
+def test_shoulders_less_than_10_db_down_count_and_those_more_do_not():
+    # A36.4.5.1: the integral runs between the 10 dB-down points, so a 5 s shoulder 8 dB below a 10 s
+    # plateau adds 5 s x 10^-0.8 to the 10 s; a 5 s shoulder 12 dB down on the other side adds nothing.
+    pnlt = np.full(80, 40.0)
+    pnlt[10:20] = 82.0               # 5 s, 8 dB down: counts
+    pnlt[20:40] = 90.0               # 10 s at PNLTM
+    pnlt[40:50] = 78.0               # 5 s, 12 dB down: does not count
+    expected = 10 * np.log10((10.0 + 5.0 * 10 ** -0.8) / 10.0)
+    assert epnl.duration_correction_db(pnlt, 0.5) == pytest.approx(expected, abs=1e-12)
+    assert epnl.epnl_from_pnlt_db(pnlt, 0.5) == pytest.approx(90.0 + expected, abs=1e-12)
+
+
 def test_slow_response_coefficient_of_a36_3_7():
     la = np.zeros(3) - np.inf
     la[0] = 80.0

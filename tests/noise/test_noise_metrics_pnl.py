@@ -29,6 +29,28 @@ def test_noy_branch_values_at_the_table_break_points():
         assert pnl.noy(_single(i, pnl.SPL_D[i] - 0.01))[i] == 0.0
 
 
+def test_table_a36_3_is_continuous_at_its_break_points():
+    """The noy curves of Table A36-3 are continuous: each slope is fixed by the break points it joins,
+    M(d) = log10(0.3 / 0.1) / (SPL(e) - SPL(d)), M(e) = log10(1 / 0.3) / (SPL(b) - SPL(e)) and, where
+    the M(c) branch exists, M(b) (SPL(a) - SPL(b)) = M(c) (SPL(a) - SPL(c)). The standard prints the
+    slopes to 6 digits, so a mistyped break point or slope of any band shows here (the test above only
+    reads the tables back through the formulas)."""
+    span_de = pnl.SPL_E - pnl.SPL_D
+    span_eb = pnl.SPL_B - pnl.SPL_E
+    np.testing.assert_allclose(pnl.M_D, np.log10(3.0) / span_de, rtol=2e-5)
+    np.testing.assert_allclose(pnl.M_E, (1.0 - np.log10(3.0)) / span_eb, rtol=2e-5)
+    mc = np.isfinite(pnl.SPL_A)
+    np.testing.assert_allclose(pnl.M_B[mc] * (pnl.SPL_A[mc] - pnl.SPL_B[mc]),
+                               pnl.M_C[mc] * (pnl.SPL_A[mc] - pnl.SPL_C[mc]), atol=1e-3)
+    assert mc.nonzero()[0].tolist() == [0, 1, 2, 3, 4, 5, 6, 7, 8, 22, 23]   # 50-315 Hz, 8 and 10 kHz
+    # and the noy function itself is continuous through SPL(e), SPL(b) and SPL(a) in every band
+    for i in range(24):
+        for edge in (pnl.SPL_E[i], pnl.SPL_B[i], pnl.SPL_A[i]):
+            if np.isfinite(edge):
+                below, above = pnl.noy(_single(i, edge - 1e-7))[i], pnl.noy(_single(i, edge))[i]
+                assert above == pytest.approx(below, rel=1e-3), (i, edge)   # 6-digit slopes
+
+
 def test_noy_doubles_every_10_db_above_40_at_1khz_and_pnl_follows():
     # M(b) = 0.030103 = log10(2)/10: +10 dB doubles the noisiness; PNL rises 10 PNdB.
     assert pnl.noy(_single(13, 50.0))[13] == pytest.approx(2.0, rel=1e-4)

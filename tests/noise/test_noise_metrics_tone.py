@@ -40,6 +40,17 @@ def test_protruding_tone_gets_tabulated_correction(band, row, f_db, expected):
     assert tone_correction_db(spl) == pytest.approx(expected, abs=1e-9)
 
 
+def test_a_protrusion_whose_slope_change_is_5_db_or_less_is_not_encircled():
+    # Step 2 encircles a slope only when it changes by MORE than 5 dB. A 2.4 dB bump at 1 kHz on a flat
+    # spectrum changes the slope by 2.4, -4.8 and 2.4 dB: nothing is encircled, and the background of
+    # steps 5-7 rises by s_bar(12) = 2.4 / 3 = 0.8 dB at bands 13-15, so step 8 gives F(14) = 1.6 dB and
+    # C = 2 F / 3 - 1 = 1/15 dB (500-5 000 Hz row). At 2.6 dB the change is 5.2 > 5 and F = 2.6 exactly
+    # (the ROWS above).
+    spl = np.full(24, 70.0)
+    spl[13] += 2.4
+    assert tone_correction_db(spl) == pytest.approx(2 * 1.6 / 3 - 1, abs=1e-9)
+
+
 def test_table_rows_directly_and_threshold():
     assert table_a36_2(1.4, 1000.0) == 0.0
     assert table_a36_2(1.5, 1000.0) == pytest.approx(0.0)

@@ -25,6 +25,8 @@ def test_isa_table(h_m, T_K, p_Pa, rho):
 
 def test_isa_deviation_keeps_pressure_and_lowers_density():
     std, hot = isa(1000.0), isa(1000.0, isa_dev_K=20.0)
+    assert hot.temperature_K == pytest.approx(281.65 + 20.0, abs=1e-9)   # ISA + 20 K at 1 000 m
+    assert hot.speed_of_sound_m_s == pytest.approx(np.sqrt(1.4 * 287.05287 * 301.65), rel=1e-9)
     assert hot.pressure_Pa == pytest.approx(std.pressure_Pa)
     assert hot.density_kg_m3 == pytest.approx(std.density_kg_m3 * std.temperature_K / hot.temperature_K)
 

@@ -39,7 +39,10 @@ def test_hover_power_momentum_plus_profile(models, name, mass):
     assert float(out["main_rotor_power_W"]) == pytest.approx(p_ref, rel=0.06)
     figure_of_merit = p_ideal / float(out["main_rotor_power_W"])
     assert 0.6 < figure_of_merit < 0.8
-    assert lam > 0
+    # the trimmed inflow itself is momentum theory's hover inflow, kappa sqrt(C_T / 2) (Leishman 2006,
+    # eq. 2.16 with the induced power factor): the power check above is too loose to see a few per cent
+    assert float(out["thrust_coefficient"]) == pytest.approx(ct, rel=1e-6)
+    assert float(out["inflow_ratio"]) == pytest.approx(lam, rel=1e-6)
 
 
 def test_bo105_power_bucket(models):

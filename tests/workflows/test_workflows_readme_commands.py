@@ -1,0 +1,28 @@
+"""The README's command table lists every subcommand of the CLI (docs against the code: a command
+added without a README row, or a row left for a command that no longer exists, fails here)."""
+
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+from workflows.cli import build_parser
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _subcommands() -> set[str]:
+    parser = build_parser()
+    actions = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    assert len(actions) == 1
+    return set(actions[0].choices)
+
+
+def test_every_subcommand_has_a_row_in_the_readme_and_every_row_a_subcommand():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    rows = set(re.findall(r"^\| `study ([a-z][a-z-]*)\b", readme, flags=re.MULTILINE))
+    commands = _subcommands()
+    assert len(commands) >= 10
+    assert commands - rows == set(), "subcommands missing from the README's table"
+    assert rows - commands == set(), "README rows naming no subcommand"

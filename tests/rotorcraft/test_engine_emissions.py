@@ -1,4 +1,9 @@
-"""Emission indices against published data: FOCA / Open-ALAQS 250-C20B modes, fixed CO2/H2O indices."""
+"""Emission indices against the FOCA / Open-ALAQS 250-C20B modes and the fixed CO2/H2O indices.
+
+The P3-T3 curves are fitted through these very FOCA modes (the engine file's ``reference_modes``; of
+its four, only take-off and approach lie on the model's running line, so none can be left out), so
+the take-off and approach figures are consistency checks of that anchoring, not independent ones; the
+trends with power and altitude (P3-T3 method, ICAO Doc 9889) are the independent part."""
 
 from pathlib import Path
 

@@ -121,3 +121,17 @@ def test_a_non_finite_engine_output_is_flagged_not_zeroed_silently(monkeypatch):
     op = plant.operating_point([500e3, 600e3], 0.0, 0.0)
     assert op["feasible"].tolist() == [True, False] and op["reason"][1] == "non-finite engine output"
     assert np.all(np.isfinite(op["ei_nox_g_per_kg"]))
+
+
+def test_emission_modes_off_the_running_line_are_one_line_exit_2(tmp_path, capsys):
+    # the 250-C20B file without its approach mode: its ground-idle modes lie below the model's idle
+    # fuel flow, so one mode is left to fit the P3-T3 curves on (was a ValueError and a traceback)
+    data = yaml.safe_load((ENGINES / "allison-250-c20b.yaml").read_text())
+    modes = data["emissions"]["reference_modes"]
+    data["emissions"]["reference_modes"] = [m for m in modes if m["name"] != "approach"]
+    path = tmp_path / "engine.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["engine", str(path), "--power-kW", "200"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert str(path) in err and "emissions.reference_modes" in err and "running line" in err

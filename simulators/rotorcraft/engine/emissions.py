@@ -76,8 +76,13 @@ def build_emissions_model(engine: Engine, sls_line: dict[str, np.ndarray]) -> Em
     # Table 7.2 burns more at idle than FOCA's ground idle) are left out of the fits
     on_line = (mode_wf >= wf.min()) & (mode_wf <= wf.max() * (1 + 1e-9))
     used = [m for m, ok in zip(em.modes, on_line, strict=True) if ok]
-    if len(used) < 2:
-        raise ValueError(f"{engine.name}: fewer than two emission reference modes fall on the running line")
+    if len(used) < 2:   # the engine file's data, not a bug: one line naming the file and the key
+        from simulators.errors import InputError
+
+        expected = (f"two or more modes on the sea-level running line ({wf.min():.3g}-{wf.max():.3g} "
+                    f"kg/s, fuel flows scaled to {em.reference_mode_for_fuel_ratio})")
+        got = ", ".join(f"{m.name} {w:.3g}" for m, w in zip(em.modes, mode_wf, strict=True))
+        raise InputError(engine.source_file or engine.name, "emissions.reference_modes", expected, got=got)
     mode_t3 = np.interp(mode_wf[on_line], wf, t3)
     ln_nox = np.log([m.ei_nox_g_per_kg for m in used])
     b, a = np.polyfit(mode_t3, ln_nox, 1)

@@ -46,6 +46,7 @@ from pydantic import model_validator
 
 from simulators.adapter import Adapter, Evaluation, Port
 from simulators.data_file import load_yaml_mapping, validate
+from simulators.errors import InputError
 from simulators.schema_types import Number, Schema, Text, input_error, integer, real
 
 _N_DEFAULT = 14
@@ -148,6 +149,17 @@ class AnalyticAdapter(Adapter):
             return super().fingerprint()
         return json.dumps({"config": self.config, "data": self._data()}, sort_keys=True, default=str)
 
+    def validate_inputs(self, inputs: Mapping[str, Any]) -> None:
+        """Every input ``x1..xn`` of the problem is given (a design variable drives it or it is
+        ``fixed``): a test function has no default input, and one left out would change the problem
+        silently (ZDT1's ``g`` averages every ``x2..xn``). Called by ``load_study`` and ``simulate``."""
+        missing = [name for name in self.domain() if name not in inputs]
+        if missing:
+            shown = ", ".join(missing[:4]) + (f" and {len(missing) - 4} more" if len(missing) > 4 else "")
+            raise InputError(self.source, "variables",
+                             f"every input x1..x{self.dimension} of {self.problem} driven by a variable "
+                             f"or fixed ({shown} missing)", got=sorted(inputs)[:8])
+
     def evaluate(self, design: Mapping[str, float]) -> Evaluation:
         from simulators.data_parameters import overridden, split_inputs
 
@@ -162,7 +174,10 @@ class AnalyticAdapter(Adapter):
 
     def _evaluate(self, design: Mapping[str, float]) -> Evaluation:
         domain = self.domain()
-        x = np.array([float(design.get(name, 0.5 * (lo + hi))) for name, (lo, hi) in domain.items()])
+        missing = [name for name in domain if name not in design]
+        if missing:   # never a silent default (validate_inputs refuses such a study before a run)
+            raise ValueError(f"{self.problem}: inputs {', '.join(missing[:4])} missing from the design")
+        x = np.array([float(design[name]) for name in domain])
         work = float(self.config.get("work_s", 0.0))
         if work > 0.0:  # burn CPU time (not wall time: a loaded machine makes it take longer)
             end = time.thread_time() + work

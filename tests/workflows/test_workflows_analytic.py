@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -95,3 +96,35 @@ def test_bad_config_names_the_key(config, key, expected):
     with pytest.raises(InputError) as error:
         adapter.check()
     assert error.value.key == key and expected in error.value.expected
+
+
+SHORT_ZDT1 = """\
+name: short
+adapter: {name: analytic, config: {problem: zdt1, dimension: 5}}
+variables:
+  x1: {bounds: [0, 1], baseline: 0.25}
+  x2: {bounds: [0, 1], baseline: 0}
+FIXED
+outputs:
+  f1: {sense: minimise}
+  f2: {sense: minimise}
+"""
+
+
+def test_an_input_of_the_problem_left_out_is_refused_not_set_to_its_midpoint(tmp_path, capsys):
+    """ZDT1 on 5 inputs with 2 variables: x3..x5 used to take 0.5 silently (a different problem,
+    g = 1 + 9 mean(x2..x5) = 3.7); now the study is refused, or simulated on the true ZDT1 front
+    (f2 = 1 - sqrt(f1) = 0.5 at f1 = 0.25) when the others are fixed at 0."""
+    from workflows.cli import main
+
+    path = tmp_path / "short.yaml"
+    path.write_text(SHORT_ZDT1.replace("FIXED\n", ""))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "x3, x4, x5 missing" in err and str(path) in err
+    with pytest.raises(ValueError, match="x3"):
+        make("zdt1", dimension=5).evaluate({"x1": 0.25, "x2": 0.0})
+    path.write_text(SHORT_ZDT1.replace("FIXED", "fixed: {x3: 0, x4: 0, x5: 0}"))
+    assert main(["simulate", str(path), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["f1"] == pytest.approx(0.25) and out["f2"] == pytest.approx(0.5, abs=1e-12)

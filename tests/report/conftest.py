@@ -214,7 +214,7 @@ class Campaign:
             trade_parameter=0.4, limit=None, objectives=["fuel_kg", "epnl_db"], design=pick_x,
             predicted={k: v * 1.01 for k, v in sim.items()}, simulated=sim, record=RecordRef(key, "ok"),
             baseline=None, change_vs_baseline_pct=None,
-            pareto_model_error_pct={"fuel_kg": 0.59, "nox_kg": -0.63, "epnl_db": 1.13}))
+            pareto_model_error_pct={"fuel_kg": 0.59, "nox_kg": -1.63, "epnl_db": 1.13}))
 
 
 @pytest.fixture

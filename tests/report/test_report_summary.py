@@ -64,8 +64,8 @@ def test_headline_tables_hold_the_simulated_values_and_changes(make_campaign, fa
     assert change.loc["fuel_opt", "fuel_kg [%]"] == pytest.approx(100 * (280 - 293) / 293)
     assert change.loc["fuel_opt", "epnl_db [dB]"] == pytest.approx(72.2 - 74.5)
     assert change.loc["fuel_opt", "Largest model error [%]"] == pytest.approx(1.0)
-    # the select entry's own Pareto-model errors (0.59, -0.63, 1.13 %): the largest in magnitude
-    assert change.loc["pick", "Largest model error [%]"] == pytest.approx(1.13)
+    # the select entry's own Pareto-model errors (0.59, -1.63, 1.13 %): the largest in magnitude
+    assert change.loc["pick", "Largest model error [%]"] == pytest.approx(1.63)
     assert change.loc["pick", "Model"] == "Pareto model"
 
 

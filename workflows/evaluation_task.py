@@ -206,6 +206,8 @@ def outputs_status(
     if not isinstance(evaluation, Evaluation):
         raise TypeError(f"adapter.evaluate must return an Evaluation, got {type(evaluation).__name__}")
     outputs = {str(name): float(value) for name, value in evaluation.outputs.items()}
+    if outputs.get("feasible", 1.0) not in (0.0, 1.0):   # a NaN or 0.5 flag is no verdict: never "ok"
+        raise InvalidOutput(f"output 'feasible' is {outputs['feasible']!r}, not 1 or 0")
     if outputs.get("feasible", 1.0) == 0.0:
         return "infeasible", outputs, evaluation.reason or "infeasible (no reason given)"
     for name in declared:

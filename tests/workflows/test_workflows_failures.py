@@ -198,3 +198,16 @@ def test_ctrl_c_stops_the_run_and_keeps_what_is_finished(tmp_path, write_study, 
     with Campaign(results) as campaign:
         assert campaign.counts()["total"]["ok"] == 61
         assert all(r.extra["attempts"] == 1 for r in campaign.records())
+
+
+@pytest.mark.parametrize("flag", [float("nan"), 0.5, -1.0])
+def test_a_feasible_flag_that_is_neither_1_nor_0_is_an_invalid_output(flag):
+    """``feasible`` is 1 or 0 (docs/study-files.md); a NaN passed ``== 0`` and the finite check (which
+    skips the flag) and the design was stored as ``ok``."""
+    from simulators.adapter import Evaluation
+    from workflows.evaluation_task import InvalidOutput, outputs_status
+
+    assert outputs_status(Evaluation({"f": 1.0, "feasible": 1.0}), ["f", "feasible"])[0] == "ok"
+    assert outputs_status(Evaluation({"feasible": 0.0}), ["f", "feasible"])[0] == "infeasible"
+    with pytest.raises(InvalidOutput, match="'feasible' is"):
+        outputs_status(Evaluation({"f": 1.0, "feasible": flag}), ["f", "feasible"])

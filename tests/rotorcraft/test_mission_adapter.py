@@ -204,3 +204,31 @@ def test_noise_outputs_with_the_noise_model():
     assert ev.outputs["feasible"] == 1.0
     assert ev.outputs["epnl_db"] == ev.outputs["epnl_hannover_db"]
     assert 40.0 < ev.outputs["epnl_db"] < 110.0
+
+
+_TABLE_ROWS = {"mission time (s)": "mission_time_s", "range (km)": "range_km", "fuel (kg)": "fuel_kg",
+               "CO2 (kg)": "co2_kg", "NOx (kg)": "nox_kg"}
+
+
+def _printed_baselines(text: str) -> dict[str, dict[str, str]]:
+    """{output: {"police": printed value, "passenger": ...}} of a "| output | thesis | ours | ... |" table."""
+    found: dict[str, dict[str, str]] = {}
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 7 and cells[0] in _TABLE_ROWS:
+            found[_TABLE_ROWS[cells[0]]] = {"police": cells[2], "passenger": cells[5]}
+    return found
+
+
+@pytest.mark.parametrize("page", ["README.md", "docs/validation.md"])
+def test_the_baseline_tables_of_the_docs_are_what_the_model_simulates(page, baselines):
+    """The README's and docs/validation.md's Table 7.5 comparison ("ours" columns, EPNL aside: it needs
+    the noise settings) to the digits they print: a figure left behind by a model change fails here."""
+    printed = _printed_baselines((ROOT / page).read_text(encoding="utf-8"))
+    assert set(printed) == set(_TABLE_ROWS.values()), page
+    for output, by_study in printed.items():
+        for study, text in by_study.items():
+            digits = len(text.split(".")[1]) if "." in text else 0
+            simulated = baselines[study][output]
+            assert abs(simulated - float(text)) <= 0.5 * 10.0**-digits + 1e-9 * abs(simulated), \
+                (page, study, output, text, simulated)

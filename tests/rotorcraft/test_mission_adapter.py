@@ -66,8 +66,11 @@ def test_baseline_meets_table_7_5_targets(name, baselines, thesis_tables):
     assert out["nox_kg"] == pytest.approx(ref["nox_kg"], rel=0.30)
 
 
-@pytest.mark.xfail(strict=True, reason="known miss, docs/validation.md: our Bo105 burns 21-24 % less fuel "
-                                       "than the thesis (public operator data support ours); no calibration")
+# raises=AssertionError: only the fuel comparison may fail; a missing thesis table (the fixture's
+# failure) or a broken adapter is an error, not the expected miss
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="known miss, docs/validation.md: our Bo105 burns 21-24 % less fuel "
+                          "than the thesis (public operator data support ours); no calibration")
 @pytest.mark.parametrize("name", ["police", "passenger"])
 def test_baseline_fuel_meets_the_10_percent_target_of_table_7_5(name, baselines, thesis_tables):
     ref = thesis_tables["chapter7"]["baseline_outputs"][name]
@@ -201,3 +204,31 @@ def test_noise_outputs_with_the_noise_model():
     assert ev.outputs["feasible"] == 1.0
     assert ev.outputs["epnl_db"] == ev.outputs["epnl_hannover_db"]
     assert 40.0 < ev.outputs["epnl_db"] < 110.0
+
+
+_TABLE_ROWS = {"mission time (s)": "mission_time_s", "range (km)": "range_km", "fuel (kg)": "fuel_kg",
+               "CO2 (kg)": "co2_kg", "NOx (kg)": "nox_kg"}
+
+
+def _printed_baselines(text: str) -> dict[str, dict[str, str]]:
+    """{output: {"police": printed value, "passenger": ...}} of a "| output | thesis | ours | ... |" table."""
+    found: dict[str, dict[str, str]] = {}
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 7 and cells[0] in _TABLE_ROWS:
+            found[_TABLE_ROWS[cells[0]]] = {"police": cells[2], "passenger": cells[5]}
+    return found
+
+
+@pytest.mark.parametrize("page", ["README.md", "docs/validation.md"])
+def test_the_baseline_tables_of_the_docs_are_what_the_model_simulates(page, baselines):
+    """The README's and docs/validation.md's Table 7.5 comparison ("ours" columns, EPNL aside: it needs
+    the noise settings) to the digits they print: a figure left behind by a model change fails here."""
+    printed = _printed_baselines((ROOT / page).read_text(encoding="utf-8"))
+    assert set(printed) == set(_TABLE_ROWS.values()), page
+    for output, by_study in printed.items():
+        for study, text in by_study.items():
+            digits = len(text.split(".")[1]) if "." in text else 0
+            simulated = baselines[study][output]
+            assert abs(simulated - float(text)) <= 0.5 * 10.0**-digits + 1e-9 * abs(simulated), \
+                (page, study, output, text, simulated)

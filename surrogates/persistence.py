@@ -13,7 +13,6 @@ import hashlib
 import io
 import json
 import math
-import os
 import zipfile
 from collections.abc import Mapping
 from pathlib import Path
@@ -22,6 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.lib import format as npy_format
 
+from simulators.atomic_file import write_bytes_atomically
 from simulators.regular_file import NotARegularFile, read_regular_bytes
 from surrogates.codec import CodecError, decode, encode
 
@@ -55,9 +55,7 @@ def save(obj: Any, stem: str | Path, *, meta: Mapping[str, Any] | None = None) -
     }
     text = json.dumps(document, allow_nan=False, separators=(",", ":"))
     for path, data in ((npz_path, blob), (json_path, text.encode("utf-8"))):
-        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
+        write_bytes_atomically(path, data)  # mkstemp: a planted link cannot redirect the write
 
 
 def read_document(stem: str | Path) -> dict[str, Any]:

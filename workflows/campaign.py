@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from simulators.atomic_file import atomic_writer
 from simulators.errors import InputError
 from workflows.campaign_file import DB_NAME, QUICK_CHECK_MAX_BYTES, SCHEMA, SERIES_DIR, sqlite_header_problem
 from workflows.campaign_reads import FINISHED, CampaignReads, chunks
@@ -349,9 +350,8 @@ class Campaign(CampaignReads):
         folder = self.directory / SERIES_DIR
         folder.mkdir(exist_ok=True)
         relative = f"{SERIES_DIR}/{key}.npz"
-        tmp = folder / f".{key}.{os.getpid()}.tmp.npz"
-        np.savez(tmp, **{name: np.asarray(value) for name, value in series.items()})
-        os.replace(tmp, self.directory / relative)
+        with atomic_writer(self.directory / relative) as handle:  # mkstemp: no predictable name
+            np.savez(handle, **{name: np.asarray(value) for name, value in series.items()})
         return relative
 
     # -- reading --------------------------------------------------------------------------------------

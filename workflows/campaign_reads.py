@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from workflows import campaign_rows as rows
+from workflows.series_file import read_series_npz
 from workflows.steps.base import Record
 
 FINISHED = ("ok", "infeasible", "failed")
@@ -140,11 +141,11 @@ class CampaignReads:
         return {"total": total, "steps": steps}
 
     def load_series(self, record: Record) -> dict[str, np.ndarray]:
-        """The arrays stored with an evaluation ({} if none)."""
+        """The arrays stored with an evaluation ({} if none); :class:`InputError` naming the file if it
+        is not an npz of arrays (a FIFO, a device, a folder: :func:`read_series_npz`)."""
         if not record.series_path:
             return {}
-        with np.load(self.directory / record.series_path) as data:
-            return {name: data[name] for name in data.files}
+        return read_series_npz(self.directory / record.series_path)
 
 
 def chunks(keys: Sequence[str], size: int = 500) -> Iterable[list[str]]:

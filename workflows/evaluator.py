@@ -20,6 +20,7 @@ from typing import Any
 from simulators.adapter import Adapter
 from simulators.errors import InputError
 from simulators.process_ties import init_worker
+from workflows.backend_address import parse_backend  # checked before any connection is tried
 from workflows.dask_pool import clear_malloc_trim_setting, local_cluster
 from workflows.evaluation_task import (
     AdapterRecipe,
@@ -42,19 +43,6 @@ __all__ = [
 ]  # fmt: skip
 
 LOKY_IDLE_S = 300.0  # idle workers end after this (joblib's own default)
-
-
-def parse_backend(text: str | None) -> str | None:
-    """``None``/``loky`` -> ``None`` (local processes); ``dask://HOST:PORT`` -> ``tcp://HOST:PORT``.
-    Anything else is an :class:`InputError` naming ``--backend``."""
-    if text is None or text in ("", "loky"):
-        return None
-    if text.startswith("dask://"):
-        address = text[len("dask://") :]
-        host, _, port = address.rpartition(":")
-        if host and port.isdigit():
-            return f"tcp://{address}"
-    raise InputError(None, "--backend", "loky or dask://HOST:PORT", got=text)
 
 
 Task = tuple[str, Mapping[str, Any]]

@@ -11,13 +11,13 @@ folders"). The entries themselves are checked by their step kind's result class 
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from simulators.atomic_file import write_text_atomically
 from simulators.errors import InputError
 from simulators.regular_file import read_regular_bytes
 
@@ -27,12 +27,10 @@ _EXPECTED = "a JSON summary written by `study run` (remove it to start the summa
 
 
 def write_summary(results_dir: Path, summary: Mapping[str, Any]) -> Path:
-    """Write ``summary.json`` atomically."""
+    """Write ``summary.json`` atomically (an unpredictable temporary name: a link planted in the folder
+    cannot redirect the write)."""
     path = Path(results_dir) / SUMMARY_NAME
-    tmp = path.with_suffix(f".{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(summary, indent=2, default=_json_default) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
-    return path
+    return write_text_atomically(path, json.dumps(summary, indent=2, default=_json_default) + "\n")
 
 
 def _json_default(value: Any) -> Any:

@@ -12,7 +12,6 @@ import contextvars
 import hashlib
 import json
 import os
-import tempfile
 import zipfile
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -20,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from simulators.atomic_file import atomic_writer
 from simulators.errors import InputError
 
 
@@ -108,12 +108,6 @@ def cached_deck(kind: str, definition: Mapping[str, Any], build: Callable[[], di
         if deck is not None:
             return deck
     deck = build()
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-    os.close(fd)
-    try:
-        np.savez(tmp, **deck)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    with atomic_writer(path) as handle:  # written through mkstemp's descriptor, never reopened by name
+        np.savez(handle, **deck)
     return deck

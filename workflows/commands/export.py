@@ -8,6 +8,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from simulators.atomic_file import atomic_writer
 from simulators.errors import InputError
 from workflows.cli_options import (
     add_results_argument,
@@ -88,11 +89,18 @@ def main(args: argparse.Namespace) -> int:
     study = load(args)
     folder = existing_campaign(args, study)
     table = evaluations_table(study, folder, everything=args.all)
-    output = writable_output(str(args.output or folder / f"evaluations.{args.format}"), "--output",
-                             create_folder=True)
-    if args.format == "csv":
-        table.to_csv(output, index=False)
-    else:
-        table.to_parquet(output, index=False)
+    if args.output:
+        output = writable_output(args.output, "--output", create_folder=True)
+        if args.format == "csv":
+            table.to_csv(output, index=False)
+        else:
+            table.to_parquet(output, index=False)
+    else:  # in the (shared) campaign folder: a link planted there is replaced, never written through
+        output = folder / f"evaluations.{args.format}"
+        with atomic_writer(output) as handle:
+            if args.format == "csv":
+                handle.write(table.to_csv(index=False).encode("utf-8"))
+            else:
+                table.to_parquet(handle, index=False)
     print(f"{study.name}: {len(table)} evaluations -> {output}")
     return 0

@@ -53,7 +53,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from workflows.evaluator import parse_backend
+    from workflows.backend_address import parse_backend
     from workflows.pipeline import RunOptions, run_pipeline, with_samples
 
     jobs = jobs_option(args.jobs, args.allow_oversubscribe)

@@ -13,6 +13,7 @@ import dataclasses
 import datetime as _dt
 import json
 import math
+import sys
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,6 +36,7 @@ from workflows.report.study_info import (  # noqa: F401 - re-exported: the repor
     route_corridors,
     units_from_name,
 )
+from workflows.series_file import read_series_npz
 from workflows.steps.base import Record
 from workflows.steps.results import ResultError, StepSummary, read_entry
 from workflows.steps.results.doe import DoeResult
@@ -139,8 +141,7 @@ def load_series(path: str | Path) -> dict[str, np.ndarray]:
     series; list-valued columns become 2-D arrays)."""
     path = Path(path)
     if path.suffix == ".npz":
-        with np.load(path, allow_pickle=False) as data:
-            return {name: np.asarray(data[name]) for name in data.files}
+        return read_series_npz(path)  # a FIFO, a device or a folder: InputError, never a hang
     if path.suffix in (".parquet", ".pq"):
         import pyarrow.parquet as pq
 
@@ -241,9 +242,13 @@ def _series_of(rec: Record, results_dir: Path) -> dict[str, np.ndarray]:
     path = Path(rec.series_path)
     if not path.is_absolute():
         path = results_dir / path
-    if not path.is_file():
+    if not path.exists():
         return {}
-    return load_series(path)
+    try:
+        return load_series(path)
+    except InputError as error:  # the report goes on without this design's series, and says so
+        print(f"report: {error}; no series of design {rec.key[:12]}", file=sys.stderr)
+        return {}
 
 
 def _verified_refs(step: StepResult) -> list[tuple[str, str | None, Mapping[str, float] | None]]:

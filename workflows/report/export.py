@@ -8,6 +8,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from simulators.atomic_file import atomic_writer, write_bytes_atomically, write_text_atomically
 from simulators.errors import InputError
 from workflows.report.collect import ReportData
 from workflows.report.document import Document
@@ -65,16 +66,16 @@ def write_report(document: Document, data: ReportData, folder: str | Path, *,
         for figure in document.figures():
             for suffix, payload in (("png", figure.png), ("svg", figure.svg)):
                 path = fig_dir / f"{figure.name}.{suffix}"
-                path.write_bytes(payload)
+                write_bytes_atomically(path, payload)  # a planted link is replaced, not followed
                 files.figures.append(path)
         say(f"report: {len(document.figures())} figures written as PNG and SVG to {fig_dir}")
     if "html" in formats:
         files.html = folder / "report.html"
-        files.html.write_text(render_html(document, footer=footer), encoding="utf-8")
+        write_text_atomically(files.html, render_html(document, footer=footer))
         say(f"report: {files.html}")
     if "md" in formats:
         files.markdown = folder / "report.md"
-        files.markdown.write_text(render_markdown(document, footer=footer), encoding="utf-8")
+        write_text_atomically(files.markdown, render_markdown(document, footer=footer))
         say(f"report: {files.markdown}")
     if "csv" in formats:
         table_dir = folder / "tables"
@@ -82,12 +83,13 @@ def write_report(document: Document, data: ReportData, folder: str | Path, *,
         for table in document.tables():
             files.tables.append(table.write_csv(table_dir))
         path = folder / "evaluations.csv"
-        data.evaluations.to_csv(path, index=False)
+        write_text_atomically(path, data.evaluations.to_csv(index=False))
         files.evaluations.append(path)
         say(f"report: {len(files.tables)} tables as CSV in {table_dir}; evaluations in {path}")
     if "parquet" in formats:
         path = folder / "evaluations.parquet"
-        data.evaluations.to_parquet(path, index=False)
+        with atomic_writer(path) as handle:
+            data.evaluations.to_parquet(handle, index=False)
         files.evaluations.append(path)
         say(f"report: evaluations in {path}")
     return files

@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from simulators.atomic_file import write_text_atomically
+
 SIGNIFICANT = 4
 
 
@@ -68,8 +70,7 @@ class Table:
 
     def write_csv(self, folder: Path) -> Path:
         path = Path(folder) / f"{self.name}.csv"
-        self.rounded().to_csv(path, index=False)
-        return path
+        return write_text_atomically(path, self.rounded().to_csv(index=False))
 
 
 def _sig_decimals(value: float, significant: int = SIGNIFICANT) -> int:

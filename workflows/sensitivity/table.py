@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from simulators.atomic_file import write_text_atomically
 from workflows.sensitivity.morris import MorrisResult
 from workflows.sensitivity.sobol import SobolResult
 
@@ -25,5 +26,4 @@ def indices_frame(result: SobolResult | MorrisResult) -> pd.DataFrame:
 
 def write_indices_csv(result: SobolResult | MorrisResult, path: Path) -> Path:
     """Write :func:`indices_frame` to ``path`` (CSV, full precision)."""
-    indices_frame(result).to_csv(path, index=False)
-    return Path(path)
+    return write_text_atomically(path, indices_frame(result).to_csv(index=False))

@@ -21,6 +21,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from simulators.atomic_file import write_text_atomically
 from simulators.errors import InputError
 from workflows.sensitivity.paired import UncertaintyResult
 from workflows.sensitivity.uncertain import latin_hypercube
@@ -105,4 +106,4 @@ class UncertaintyStep(Step):
         rows = [[label, i, *result.sample[i], *result.values[d, i]]
                 for d, label in enumerate(result.labels) for i in range(result.sample.shape[0])]
         frame = pd.DataFrame(rows, columns=["design", "sample", *result.parameters, *result.outputs])
-        frame.to_csv(ctx.artifact_dir(self.name) / "uncertainty.csv", index=False)
+        write_text_atomically(ctx.artifact_dir(self.name) / "uncertainty.csv", frame.to_csv(index=False))

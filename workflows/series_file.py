@@ -1,0 +1,47 @@
+"""Reading one evaluation's arrays, ``series/<key>.npz`` of a campaign folder, which may have been
+replaced by hand.
+
+A FIFO in its place blocked ``numpy.load`` for ever, ``/dev/zero`` behind a link or a folder was a
+traceback. The file is read without blocking and checked to be a regular file of at most
+:data:`MAX_SERIES_BYTES` (:func:`simulators.regular_file.read_regular_bytes`), then as an npz without
+pickles whose members' ``.npy`` headers state no more values than they hold (numpy allocates the stated
+shape before reading); anything else is one :class:`InputError` naming the file (docs/reliability.md,
+"Files that are not files")."""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from simulators.errors import InputError
+from simulators.regular_file import NotARegularFile, read_regular_bytes
+from surrogates.codec import CodecError
+from surrogates.persistence import MAX_NPZ_BYTES, _check_declared_sizes
+
+MAX_SERIES_BYTES = MAX_NPZ_BYTES  # a police mission's series file is about 0.1 MB
+EXPECTED = "an npz file of arrays written by `study run` (remove it, or rerun the design)"
+
+
+def read_series_npz(path: str | Path) -> dict[str, np.ndarray]:
+    """The named arrays of the series file ``path``; :class:`InputError` naming it for anything that is
+    not such a file (including a missing one: the row says it exists)."""
+    path = Path(path)
+    try:
+        blob = read_regular_bytes(path, MAX_SERIES_BYTES)
+    except NotARegularFile as error:
+        raise InputError(path, "", EXPECTED, got=str(error)) from None
+    except OSError as error:
+        raise InputError(path, "", EXPECTED, got=error.strerror or type(error).__name__) from None
+    if not zipfile.is_zipfile(io.BytesIO(blob)):  # numpy would read a lone .npy as one array
+        raise InputError(path, "", EXPECTED, got="not an npz (zip) archive")
+    try:
+        with np.load(io.BytesIO(blob), allow_pickle=False) as data:
+            _check_declared_sizes(data.zip)
+            return {name: np.asarray(data[name]) for name in data.files}
+    except CodecError as error:
+        raise InputError(path, "", EXPECTED, got=str(error)) from None
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile, KeyError) as error:
+        raise InputError(path, "", EXPECTED, got=f"{type(error).__name__}: {str(error)[:100]}") from None

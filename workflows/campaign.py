@@ -32,7 +32,15 @@ import numpy as np
 
 from simulators.atomic_file import atomic_writer
 from simulators.errors import InputError
-from workflows.campaign_file import DB_NAME, QUICK_CHECK_MAX_BYTES, SCHEMA, SERIES_DIR, sqlite_header_problem
+from workflows.campaign_file import (
+    DB_NAME,
+    QUICK_CHECK_MAX_BYTES,
+    SCHEMA,
+    SERIES_DIR,
+    read_only_reason,
+    read_only_uri,
+    sqlite_header_problem,
+)
 from workflows.campaign_reads import FINISHED, CampaignReads, chunks
 
 ROUND_DIGITS = 12  # significant digits of the inputs in the cache key
@@ -121,6 +129,7 @@ class Campaign(CampaignReads):
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.path = self.directory / DB_NAME
+        self.read_only = read_only_reason(self.directory)  # None, or why nothing can be written
         self.host = socket.gethostname()
         self.owner = f"{self.host}:{os.getpid()}:{uuid.uuid4().hex[:8]}"
         self._lock = threading.RLock()  # a lock per store: readers and the run loop may share it
@@ -138,11 +147,20 @@ class Campaign(CampaignReads):
         problem = sqlite_header_problem(self.path)
         if problem:
             raise sqlite3.DatabaseError(problem)
-        self._db = sqlite3.connect(self.path, timeout=60.0, isolation_level=None, check_same_thread=False)
+        if self.read_only:  # readers (status, export, report) still work; a write is one line
+            if not self.path.is_file():
+                raise InputError(self.path, "", "a campaign store (none in this read-only folder)",
+                                 got=self.read_only)
+            self._db = sqlite3.connect(read_only_uri(self.path), uri=True, isolation_level=None,
+                                       check_same_thread=False)
+        else:
+            self._db = sqlite3.connect(self.path, timeout=60.0, isolation_level=None, check_same_thread=False)
         if self.path.is_file() and self.path.stat().st_size <= QUICK_CHECK_MAX_BYTES:
             check = self._db.execute("PRAGMA quick_check(1)").fetchone()
             if check is None or check[0] != "ok":
                 raise sqlite3.DatabaseError(check[0] if check else "the integrity check gave no answer")
+        if self.read_only:
+            return
         self._db.execute("PRAGMA journal_mode=WAL")
         self._db.execute("PRAGMA synchronous=NORMAL")
         self._db.execute("PRAGMA busy_timeout=60000")
@@ -175,6 +193,10 @@ class Campaign(CampaignReads):
                 self.lock.release()
 
     def _transaction(self, mode: str = "IMMEDIATE") -> contextlib.AbstractContextManager[sqlite3.Connection]:
+        if self.read_only:  # every transaction writes (claims, results, requests)
+            raise InputError(self.directory, "", "a campaign folder that can be written (to store "
+                             "evaluations; copy it to a writable place)", got=self.read_only)
+
         @contextlib.contextmanager
         def transaction() -> Iterator[sqlite3.Connection]:
             with self._corruption_is_input_error(), Campaign._Tx(self._db, mode, self._lock) as db:

@@ -75,3 +75,29 @@ def sqlite_header_problem(path: Path) -> str | None:
     if valid and pages and size < pages * page_size:
         return f"truncated: {size} bytes where the header states {pages} pages of {page_size} bytes"
     return None
+
+
+def read_only_reason(directory: Path) -> str | None:
+    """Why a campaign folder cannot be written ("a read-only file system", "no write permission"), or
+    ``None``. SQLite needs the folder writable even to read a WAL store (its ``-shm`` and ``-wal`` files),
+    so such a store is opened read-only and immutable instead (:class:`workflows.campaign.Campaign`).
+    A superuser passes the permission test (``access(2)`` ignores modes for root); a read-only mount is
+    told by its ``ST_RDONLY`` flag."""
+    import os
+
+    try:
+        if os.statvfs(directory).f_flag & os.ST_RDONLY:
+            return "a read-only file system"
+    except (OSError, AttributeError):  # no statvfs (Windows) or no such folder yet
+        pass
+    if directory.is_dir() and not os.access(directory, os.W_OK):
+        return "a folder without write permission"
+    return None
+
+
+def read_only_uri(path: Path) -> str:
+    """The SQLite URI that opens ``path`` for reading only, with no locks or journal files
+    (https://sqlite.org/uri.html: ``mode=ro``, ``immutable=1``): right for a file nobody can change."""
+    from urllib.parse import quote
+
+    return f"file:{quote(str(path.resolve()))}?mode=ro&immutable=1"

@@ -50,6 +50,11 @@ def writable_folder(folder: Path, option: str, expected: str) -> Path:
 
     if folder.exists() and not folder.is_dir():
         raise InputError(None, option, f"{expected} (this path is a file)", got=str(folder))
+    from workflows.campaign_file import read_only_reason
+
+    reason = read_only_reason(folder) if folder.is_dir() else None  # a superuser writes past modes
+    if reason:
+        raise InputError(None, option, expected, got=f"{folder} ({reason})")
     try:
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=folder):

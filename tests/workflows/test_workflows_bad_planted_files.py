@@ -30,6 +30,9 @@ from workflows.cli import main
 STUDY = two_objective_study("planted", """\
   - {name: doe, step: doe, samples: 10, seed: 3}
   - {name: rsm, step: surrogate, data: doe, method: rbf}
+  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 4, verify: 0, restarts: 0,
+     anchors_from_optima: false}
+  - {name: front_model, step: pareto_model, pareto: front}
 """)
 VICTIM_TEXT = "a file of the user's that no study may write\n"
 
@@ -216,3 +219,66 @@ def test_a_report_with_a_damaged_series_file_says_so_and_goes_on(campaign, capsy
     said = [ln for ln in err if f"{key}.npz" in ln]
     assert said and all("Traceback" not in ln for ln in err), err
     assert (results / "report" / "report.md").is_file()
+
+
+# -- a read-only campaign folder ----------------------------------------------------------------------------
+# Running as root, permissions do not stop writes, so the read-only mount is simulated by its statvfs
+# flag (ST_RDONLY) for the campaign folder. On a real read-only tmpfs (mount -o remount,ro) the same
+# commands were run by hand with the same results (docs/reliability.md, session 9); before, status,
+# select and export all said the store was damaged ("unable to open database file ... move it away").
+
+@pytest.fixture()
+def read_only(campaign, monkeypatch):
+    study, results = campaign
+    real = os.statvfs
+
+    class Flags:
+        def __init__(self, info):
+            self.f_flag = info.f_flag | os.ST_RDONLY
+
+    def statvfs(path):
+        info = real(path)
+        return Flags(info) if Path(path).resolve().is_relative_to(results.resolve()) else info
+
+    monkeypatch.setattr(os, "statvfs", statvfs)
+    return study, results
+
+
+def _files(results: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in results.iterdir() if p.is_file()}
+
+
+def test_a_read_only_campaign_can_be_read_and_is_not_touched(read_only, tmp_path, capsys):
+    """``status`` and ``export --output`` elsewhere read the store opened immutable, and every file
+    stays byte for byte. (Only on a real read-only mount did the old code fail here, saying the store
+    was damaged: the simulation cannot make SQLite's own open fail, so this test holds the new path
+    working, not the old failure.)"""
+    study, results = read_only
+    before = _files(results)
+    assert main(["status", str(study), "--results", str(results)]) == 0
+    out = tmp_path / "e.csv"
+    assert main(["export", str(study), "--results", str(results), "--output", str(out)]) == 0
+    assert len(out.read_text().splitlines()) == 1 + 11  # header, the DOE's 10 designs and the baseline
+    assert _files(results) == before
+
+
+@pytest.mark.parametrize("command, option", [(["select", "--trade", "0.5"], "--results"),
+                                             (["export"], "--output"),
+                                             (["run", "--no-progress"], "--results")])
+def test_a_write_into_a_read_only_campaign_is_refused_up_front(read_only, capsys, command, option):
+    study, results = read_only
+    before = _files(results)
+    capsys.readouterr()
+    code = main([command[0], str(study), "--results", str(results), *command[1:]])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and option in err[0] and "read-only" in err[0].lower(), err
+    assert _files(results) == before
+
+
+def test_a_claim_on_a_read_only_store_is_one_line(read_only):
+    _, results = read_only
+    store = Campaign(results)
+    with pytest.raises(InputError, match="read-only file system") as caught:
+        store.claim(["00" * 32])
+    assert "\n" not in str(caught.value)
+    store.close()

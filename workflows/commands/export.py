@@ -15,6 +15,7 @@ from workflows.cli_options import (
     add_study_argument,
     existing_campaign,
     load,
+    writable_folder,
     writable_output,
 )
 
@@ -88,6 +89,9 @@ def main(args: argparse.Namespace) -> int:
         writable_output(args.output, "--output", create_folder=True)   # before the campaign is read
     study = load(args)
     folder = existing_campaign(args, study)
+    if not args.output:  # the default file goes into the campaign folder: checked before the table
+        writable_folder(folder, "--output", f"a writable folder for evaluations.{args.format} (or "
+                        "--output FILE elsewhere)")
     table = evaluations_table(study, folder, everything=args.all)
     if args.output:
         output = writable_output(args.output, "--output", create_folder=True)

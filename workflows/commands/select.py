@@ -14,7 +14,7 @@ import dataclasses
 import json
 
 from simulators.errors import InputError
-from workflows.cli_options import add_results_argument, add_study_argument, load
+from workflows.cli_options import add_results_argument, add_study_argument, load, writable_folder
 from workflows.cli_options import results_dir as results_folder
 
 
@@ -110,6 +110,8 @@ def main(args: argparse.Namespace) -> int:
         raise InputError(study.file, "pipeline", "a pareto_model step (the study has none)")
     name = args.model or models[-1]
     summary = read_summary(folder)
+    if summary:  # the selection is written into summary.json: a read-only folder is refused before
+        writable_folder(folder, "--results", "a campaign folder the selection can be written to")
     steps = summary.get("steps", {}) if summary.get("study") == study.name else {}
     if name not in steps:
         raise InputError(

@@ -261,6 +261,10 @@ def _assemble(file: Path, document: Any, raw: StudyFile, adapter: Adapter | None
     outputs = study_outputs(raw, file, adapter.outputs() if adapter is not None else {}, names)
     items = document.data.get("pipeline") or []
     pipeline = _parse_pipeline(raw, items, file, names, {o.name: o.sense for o in outputs})
+    for spec in pipeline if not raw.uncertain else ():  # at load, not after the steps before it ran
+        if spec.kind == "uncertainty":
+            raise InputError(file, "uncertain", f"the uncertain parameters that step {spec.name} samples "
+                             "(the study has no uncertain: section)")
     uncertain: tuple = ()
     if adapter is not None:
         from workflows.sensitivity.uncertain import parse_uncertain  # the uncertain: section (issue 17)

@@ -55,7 +55,11 @@ def test_bad_step_options_name_the_key_and_the_expectation(tmp_path, entry, key,
 
 def test_valid_options_are_frozen_models_with_the_study_checked(tmp_path):
     path = tmp_path / "study.yaml"
-    path.write_text(STUDY + "  - {name: u, step: uncertainty, designs: [baseline, {mine: {x1: 0.3}}], "
+    (tmp_path / "model.yaml").write_text("offset: 0.0\n")   # an uncertainty step needs uncertain: (hostile10)
+    study_text = STUDY.replace("dimension: 2}", "dimension: 2, data: model.yaml}").replace(
+        "pipeline:\n", "uncertain:\n  s: {parameter: 'data:offset', distribution: uniform, lower: 0, "
+        "upper: 1}\npipeline:\n")
+    path.write_text(study_text + "  - {name: u, step: uncertainty, designs: [baseline, {mine: {x1: 0.3}}], "
                     "reference: mine}\n  - {name: r, step: report, formats: 'html,md'}\n")
     study = load_study(path)
     u = study.step("u").options

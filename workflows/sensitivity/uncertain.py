@@ -68,7 +68,19 @@ class UncertainSpec(Schema):
         if self.distribution == "triangular" and not self.lower <= self.mode <= self.upper:
             raise input_error("mode", f"a value in [lower, upper] = [{self.lower:g}, {self.upper:g}]",
                               self.mode)
+        self._a_finite_support()
         return self
+
+    def _a_finite_support(self) -> None:
+        """``upper - lower`` (or ``mean +- 3 std``) a finite number: ``[-1e308, 1e308]`` has an infinite
+        width, so the inverse CDF gave NaN or infinity for every sample (hostile10)."""
+        if self.distribution == "normal":
+            half = NORMAL_TRUNCATION_STD * self.std
+            if not (np.isfinite(half) and np.isfinite(self.mean - half) and np.isfinite(self.mean + half)):
+                raise input_error("std", f"a standard deviation with mean +- {NORMAL_TRUNCATION_STD:g} std "
+                                  "finite numbers", self.std)
+        elif not np.isfinite(self.upper - self.lower):
+            raise input_error("upper", "a value whose width upper - lower is a finite number", self.upper)
 
     def values(self) -> dict[str, float]:
         return {f: float(getattr(self, f)) for f in DISTRIBUTIONS[self.distribution]}

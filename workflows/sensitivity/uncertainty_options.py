@@ -83,6 +83,12 @@ class UncertaintyOptions(StepOptions):
             known_names("designs", self.designs, ["baseline", *steps, *self.literal],
                         "baseline, an earlier optimise/select step or a given design")
             known_names("outputs", self.outputs, context.outputs, "an output of the study")
+        for i, name in enumerate(self.designs):
+            if name in self.designs[:i]:  # the same simulations twice, and a table row shadowing another
+                raise input_error("designs", "designs each listed once", name)
+        if self.reference not in self.designs and "reference" not in self.model_fields_set:
+            raise input_error("designs", "designs including baseline (the default reference; or give "
+                              "reference: one of them)", list(self.designs))
         if self.reference not in self.designs:
             raise input_error("reference", f"one of the designs ({listing(self.designs)})", self.reference)
         low, high = self.percentiles

@@ -20,6 +20,10 @@ from workflows.steps.base import OptionContext
 from workflows.steps.search_options import SearchSchema, SearchSettings, objective_sense, study_output
 from workflows.steps.step_options import Budget, StepOptions, listing, where
 
+#: most NSGA-II individuals or generations, and most subproblems of a refinement round: as the front's
+#: own ``points`` (docs/study-files.md, "Limits"); 10**12 hung the step or took all memory (hostile10)
+MAX_NSGA2 = 10_000
+
 
 @dataclass(frozen=True)
 class ParetoOptions:
@@ -44,8 +48,10 @@ def _known(data: Any, model: type[StepOptions]) -> None:
 class NSGA2Schema(StepOptions):
     """``nsga2: {population: 100, generations: 200, seed: 1}`` of a pareto step (``method: nsga2``)."""
 
-    population: Annotated[integer(ge=4), Expected("an integer >= 4")] = NSGA2Settings.population
-    generations: Annotated[integer(ge=1), Expected("an integer >= 1")] = NSGA2Settings.generations
+    population: Annotated[integer(ge=4, le=MAX_NSGA2), Expected(f"an integer in [4, {MAX_NSGA2}]")] = \
+        NSGA2Settings.population
+    generations: Annotated[integer(ge=1, le=MAX_NSGA2), Expected(f"an integer in [1, {MAX_NSGA2}]")] = \
+        NSGA2Settings.generations
     seed: Annotated[integer(ge=0), Expected("an integer >= 0")] = NSGA2Settings.seed
 
     @model_validator(mode="before")
@@ -71,7 +77,8 @@ class FrontRefinementSchema(StepOptions):
     point_sweeps: Annotated[integer(ge=0, le=50), Expected("an integer in [0, 50]")] \
         = FrontRefinement.point_sweeps
     exclude_above_pct: Annotated[real(gt=0.0), Expected("a positive percentage or null")] | None = None
-    points: Annotated[integer(ge=3), Expected("an integer >= 3 (the rounds' subproblems)")] | None = None
+    points: Annotated[integer(ge=3, le=MAX_NSGA2), Expected(f"an integer in [3, {MAX_NSGA2}] (the rounds' "
+                                                            "subproblems)")] | None = None
 
     @model_validator(mode="before")
     @classmethod

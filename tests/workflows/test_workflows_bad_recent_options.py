@@ -1,0 +1,106 @@
+"""Bad values of the newest study options (hostile10, session 9): each is one line naming the file and
+the key, exit 2, at validation, before anything is simulated.
+
+Before: ``nsga2: {population: 10**12}`` or ``{generations: 10**12}`` and a pareto ``refine: {points:
+10**12}`` passed validation and the step then hung or took all memory; an ``uncertain:`` distribution
+whose width overflows (``[-1e308, 1e308]``, or a normal with mean +- 3 std beyond the largest float)
+passed and every sample was infinite; an ``uncertainty`` step without an ``uncertain:`` section passed
+``validate`` and stopped ``run`` only after the steps before it had simulated; ``designs: [opt, opt]``
+passed the designs check and ``designs: opt`` blamed ``reference``, a key the file did not have."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from tests.study_texts import two_objective_study
+from workflows.cli import main
+
+FRONT = "  - {{name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 5, verify: 2, {}}}\n"
+BASE = """\
+  - {name: doe, step: doe, samples: 10, seed: 3}
+  - {name: rsm, step: surrogate, data: doe, method: rbf}
+"""
+UNCERTAIN_STUDY = """\
+name: unc
+adapter: {{name: analytic, config: {{problem: sphere, dimension: 2, data: model.yaml}}}}
+variables:
+  x1: {{bounds: [0, 1], baseline: 0.9}}
+  x2: {{bounds: [0, 1], baseline: 0.1}}
+outputs:
+  f: {{sense: minimise}}
+{uncertain}
+pipeline:
+  - {{name: doe, step: doe, samples: 8, seed: 1}}
+  - {{name: rsm, step: surrogate, data: doe, method: rbf, validation: none}}
+  - {{name: opt, step: optimise, surrogate: rsm, objective: f, restarts: 0}}
+  - {{name: robust, step: uncertainty, samples: 4, {step}}}
+"""
+OFFSET = "  s: {parameter: 'data:offset', distribution: uniform, lower: 0, upper: 1}"
+
+
+def _validate(path, capsys) -> str:
+    capsys.readouterr()
+    code = main(["validate", str(path)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "Traceback" not in err[0], err
+    assert str(path.name) in err[0], err
+    return err[0]
+
+
+@pytest.mark.parametrize("options, key", [
+    ("method: nsga2, nsga2: {population: 1000000000000}", "pipeline.front.nsga2.population"),
+    ("method: nsga2, nsga2: {generations: 1000000000000}", "pipeline.front.nsga2.generations"),
+    ("method: nsga2, nsga2: {population: 10001}", "pipeline.front.nsga2.population"),
+    ("refine: {points: 1000000000000}", "pipeline.front.refine.points"),
+])
+def test_unbounded_front_options_are_refused(tmp_path, capsys, options, key):
+    path = tmp_path / "study.yaml"
+    path.write_text(two_objective_study("recent", BASE + FRONT.format(options)), encoding="utf-8")
+    line = _validate(path, capsys)
+    assert f"{key}: expected an integer in [" in line and "10000]" in line, line
+
+
+@pytest.mark.parametrize("options", ["method: nsga2, nsga2: {population: 10000, generations: 10000}",
+                                     "refine: {points: 10000}"])
+def test_the_largest_accepted_front_options_validate(tmp_path, capsys, options):
+    path = tmp_path / "study.yaml"
+    path.write_text(two_objective_study("recent", BASE + FRONT.format(options)), encoding="utf-8")
+    assert main(["validate", str(path)]) == 0
+
+
+def _uncertain_study(tmp_path, uncertain: str, step: str = "seed: 3"):
+    (tmp_path / "model.yaml").write_text("offset: 0.0\nscale: 1.0\n", encoding="utf-8")
+    section = f"uncertain:\n{textwrap.indent(uncertain, '  ')}" if uncertain else ""
+    path = tmp_path / "study.yaml"
+    path.write_text(UNCERTAIN_STUDY.format(uncertain=section, step=step), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("spec, key", [
+    ("s: {parameter: 'data:offset', distribution: uniform, lower: -1e308, upper: 1e308}",
+     "uncertain.s.upper"),
+    ("s: {parameter: 'data:scale', distribution: triangular, lower: -1e308, mode: 0, upper: 1e308}",
+     "uncertain.s.upper"),
+    ("s: {parameter: 'data:offset', distribution: normal, mean: 1e308, std: 1e308}", "uncertain.s.std"),
+    ("s: {parameter: 'data:offset', distribution: normal, mean: 0, std: 1e308}", "uncertain.s.std"),
+])
+def test_an_uncertain_distribution_of_infinite_width_is_refused(tmp_path, capsys, spec, key):
+    line = _validate(_uncertain_study(tmp_path, spec), capsys)
+    assert f"{key}: expected" in line and "finite" in line, line
+
+
+def test_an_uncertainty_step_without_an_uncertain_section_is_refused_at_validation(tmp_path, capsys):
+    line = _validate(_uncertain_study(tmp_path, ""), capsys)
+    assert "uncertain: expected" in line and "robust" in line, line
+
+
+@pytest.mark.parametrize("step, words", [
+    ("designs: [baseline, opt, opt]", "designs: expected designs each listed once, got 'opt'"),
+    ("designs: opt", "designs: expected designs including baseline"),
+    ("designs: [opt], reference: baseline", "reference: expected one of the designs (opt)"),
+])
+def test_uncertainty_designs_name_the_key_at_fault(tmp_path, capsys, step, words):
+    line = _validate(_uncertain_study(tmp_path, OFFSET, step), capsys)
+    assert f"pipeline.robust.{words}" in line, line

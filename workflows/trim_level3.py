@@ -30,6 +30,10 @@ FLAP_FIELDS = tuple((f"flap_{k}_rad", f"flap_{k}_deg", 1 / DEG_TO_RAD, "{:.3f}")
 WAKE_FIELDS = (("wake_passes", "wake_passes", 1.0, "{:.0f}"), ("wake_change", "wake_change", 1.0, "{:.1e}"))
 
 
+#: most ``--loads`` stations (each costs about 0.045 s of CPU; measured, hostile10)
+MAX_LOAD_STATIONS = 200
+
+
 def parse_stations(text: str | None) -> np.ndarray | None:
     """``--loads 0.2,0.5,0.8``: blade stations r/R inside (0, 1]."""
     if text is None:
@@ -41,6 +45,9 @@ def parse_stations(text: str | None) -> np.ndarray | None:
                          got=text) from None
     if values.size == 0 or not np.all(np.isfinite(values)) or np.any(values <= 0) or np.any(values > 1):
         raise InputError(None, "--loads", "stations r/R in (0, 1]", got=text)
+    if values.size > MAX_LOAD_STATIONS:  # 0.045 s of CPU each (measured): 20 000 ran for over 5 min
+        raise InputError(None, "--loads", f"at most {MAX_LOAD_STATIONS} stations r/R",
+                         got=f"{values.size} stations")
     return values
 
 

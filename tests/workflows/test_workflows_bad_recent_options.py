@@ -14,6 +14,7 @@ import textwrap
 
 import pytest
 
+from simulators.errors import InputError
 from tests.study_texts import two_objective_study
 from workflows.cli import main
 
@@ -104,3 +105,50 @@ def test_an_uncertainty_step_without_an_uncertain_section_is_refused_at_validati
 def test_uncertainty_designs_name_the_key_at_fault(tmp_path, capsys, step, words):
     line = _validate(_uncertain_study(tmp_path, OFFSET, step), capsys)
     assert f"pipeline.robust.{words}" in line, line
+
+
+# -- fuselage panel meshes (CSV) ---------------------------------------------------------------------------
+
+def _mesh_file(tmp_path, scale: float = 1.0, prefix: bytes = b"", name: str = "mesh.csv"):
+    from simulators.rotorcraft.fuselage.mesh import PanelMesh
+    from simulators.rotorcraft.fuselage.mesh_csv import write_panel_csv
+    from simulators.rotorcraft.fuselage.shapes import cube_sphere
+
+    path = write_panel_csv(PanelMesh(cube_sphere(3, 1.0).corners_m * scale), tmp_path / name)
+    path.write_bytes(prefix + path.read_bytes())
+    return path
+
+
+@pytest.mark.parametrize("scale, prefix, words", [
+    (1e300, b"", "within 10000 m"),                        # areas and volume overflowed: NaN accepted
+    (1.0, b"# scale_to_m: 1e300\n", "within 10000 m"),
+    (1.0, b"\xff# a Latin-1 comment\n", "non-UTF-8 byte at offset 0"),   # a UnicodeDecodeError traceback
+])
+def test_a_panel_mesh_out_of_range_or_not_text_is_one_line(tmp_path, scale, prefix, words):
+    from simulators.rotorcraft.fuselage.mesh_csv import read_panel_csv
+
+    path = _mesh_file(tmp_path, scale, prefix)
+    with pytest.raises(InputError) as caught:
+        read_panel_csv(path)
+    line = str(caught.value)
+    assert "\n" not in line and "mesh.csv" in line and "mesh_file" in line and words in line, line
+
+
+@pytest.mark.parametrize("kind, words", [("fifo", "FIFO"), ("dev-zero", "character device")])
+def test_a_panel_mesh_that_is_not_a_file_says_what_it_is(tmp_path, kind, words):
+    import os
+
+    from simulators.rotorcraft.fuselage.mesh_csv import read_panel_csv
+
+    path = tmp_path / "mesh.csv"
+    os.mkfifo(path) if kind == "fifo" else path.symlink_to("/dev/zero")
+    with pytest.raises(InputError, match=words):
+        read_panel_csv(path)
+
+
+def test_a_good_panel_mesh_still_reads(tmp_path):
+    from simulators.rotorcraft.fuselage.mesh_csv import read_panel_csv
+
+    mesh = read_panel_csv(_mesh_file(tmp_path, 2.0, b"# a comment\n"))
+    # a cube-sphere of radius 2 m: the enclosed volume of its 54 flat panels is below 4/3 pi 2^3 = 33.5
+    assert mesh.n_panels == 54 and 0.8 * 33.51 < mesh.enclosed_volume_m3 < 33.51

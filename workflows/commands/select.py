@@ -50,7 +50,9 @@ def _request(args: argparse.Namespace, objectives: list[str]):
             s = float(args.trade)
         except ValueError:
             raise InputError(None, "--trade", "a number in [0, 1]", got=args.trade) from None
-        return SelectRequest(trade=s)
+        if not 0.0 <= s <= 1.0:  # NaN included: named as the option, before the model is read
+            raise InputError(None, "--trade", "a number in [0, 1]", got=args.trade)
+        return SelectRequest(trade=s + 0.0)  # -0 -> 0
     if args.accept_increase is not None:
         name, sep, value = args.accept_increase.partition("=")
         if not sep:

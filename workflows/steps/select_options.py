@@ -60,7 +60,7 @@ def parse_increase(value: Any, file: str | None, key: str, objective: str | None
             raise InputError(
                 file, key, "an accepted increase such as 3% (relative) or 1.5dB (absolute)", got=value
             )
-        number, unit = float(m.group(1)), m.group(2)
+        number, unit = float(m.group(1)) + 0.0, m.group(2)  # + 0.0: "-0" is 0
     if not np.isfinite(number) or number < 0:
         raise InputError(file, key, "a non-negative accepted increase", got=value)
     units = {u for u in (unit, "%" if key_unit == "pct" else (key_unit or "")) if u}

@@ -23,6 +23,8 @@ from simulators.errors import InputError
 # panel is a triangle) below this length relative to the panel's diameter
 ZERO_AREA_RATIO = 1e-9
 COLLAPSED_EDGE_RATIO = 1e-9
+#: the farthest a corner may lie from the geometry origin (a fuselage is metres long; 1e300 overflowed)
+MAX_COORDINATE_M = 1e4
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,6 +138,9 @@ def check_mesh(mesh: PanelMesh, file: str | Path | None, key: str) -> PanelMesh:
         raise InputError(file, key, "at least 4 panels of 4 corners with x, y, z each", got=corners.shape)
     if not np.all(np.isfinite(corners)):
         raise InputError(file, key, "finite corner coordinates", got="NaN or infinity")
+    if np.abs(corners).max() > MAX_COORDINATE_M:  # 1e300 m: areas and volume overflowed to NaN, accepted
+        raise InputError(file, key, f"corner coordinates within {MAX_COORDINATE_M:g} m of the origin",
+                         got=f"{np.abs(corners).max():.4g} m")
     area = mesh.area_m2
     tiny = area <= ZERO_AREA_RATIO * max(float(area.mean()), np.finfo(float).tiny)
     if np.any(tiny):
@@ -147,7 +152,7 @@ def check_mesh(mesh: PanelMesh, file: str | Path | None, key: str) -> PanelMesh:
             file, key, "a closed mesh (every edge shared by two panels running opposite ways)",
             got=f"{unmatched} unmatched edges (an open or inconsistently ordered mesh)",
         )
-    if mesh.enclosed_volume_m3 <= 0.0:
+    if not mesh.enclosed_volume_m3 > 0.0:  # NaN included
         raise InputError(
             file, key, "panel corners counter-clockwise seen from outside (outward normals)",
             got=f"an inverted mesh (enclosed volume {mesh.enclosed_volume_m3:.4g} m^3)",

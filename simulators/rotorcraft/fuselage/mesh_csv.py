@@ -16,9 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from simulators.errors import InputError
+from simulators.regular_file import NotARegularFile, read_regular_bytes
 from simulators.rotorcraft.fuselage.mesh import PanelMesh, check_mesh
 
 COLUMNS = [f"{axis}{k}_m" for k in range(1, 5) for axis in "xyz"]
+#: the largest panel file read: 6000 panels (``config.MAX_PANELS``) of 12 numbers take about 1.3 MB
+MAX_CSV_BYTES = 16 * 2**20
 
 
 def write_panel_csv(mesh: PanelMesh, path: str | Path, comment: str = "") -> Path:
@@ -34,12 +37,10 @@ def write_panel_csv(mesh: PanelMesh, path: str | Path, comment: str = "") -> Pat
 def read_panel_csv(path: str | Path, key: str = "fuselage_geometry.mesh_file") -> PanelMesh:
     """The checked panel mesh of a CSV file (``key`` names the aircraft-file key in error messages)."""
     path = Path(path)
-    if not path.is_file():
-        raise InputError(path, key, "an existing CSV panel file", got=str(path))
     scale = 1.0
     rows: list[list[float]] = []
     header_seen = False
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
+    for number, line in enumerate(_text(path, key).splitlines(), start=1):
         text = line.strip()
         if not text:
             continue
@@ -60,6 +61,23 @@ def read_panel_csv(path: str | Path, key: str = "fuselage_geometry.mesh_file") -
         raise InputError(path, key, "at least 4 panel rows after the header", got=0)
     mesh = PanelMesh(np.asarray(rows, dtype=float).reshape(-1, 4, 3) * scale)
     return check_mesh(mesh, path, key)
+
+
+def _text(path: Path, key: str) -> str:
+    """The file's UTF-8 text, at most :data:`MAX_CSV_BYTES`; a FIFO, device or folder is never read
+    (:func:`simulators.regular_file.read_regular_bytes`), a non-UTF-8 byte is one line (was a
+    ``UnicodeDecodeError`` traceback; hostile10)."""
+    try:
+        data = read_regular_bytes(path, MAX_CSV_BYTES)
+    except NotARegularFile as error:
+        raise InputError(path, key, "a CSV panel file", got=str(error)) from None
+    except OSError as error:
+        raise InputError(path, key, "an existing CSV panel file", got=error.strerror or str(path)) from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise InputError(path, key, "a CSV panel file of UTF-8 text",
+                         got=f"a non-UTF-8 byte at offset {error.start}") from None
 
 
 def _number(text: str, path: Path, key: str) -> float:

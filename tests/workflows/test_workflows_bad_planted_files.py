@@ -282,3 +282,26 @@ def test_a_claim_on_a_read_only_store_is_one_line(read_only):
         store.claim(["00" * 32])
     assert "\n" not in str(caught.value)
     store.close()
+
+
+# -- study select --trade (a command-line value, on the same finished campaign) ------------------------------
+
+@pytest.mark.parametrize("value", ["nan", "inf", "1.0000001", "1_0"])
+def test_select_trade_out_of_range_names_the_option(campaign, capsys, value):
+    """The range error named ``select`` (the selection step), not the ``--trade`` option given."""
+    study, results = campaign
+    before = (results / "summary.json").read_bytes()
+    capsys.readouterr()
+    code = main(["select", str(study), "--results", str(results), "--trade", value])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1, err
+    assert err[0].startswith("study: error: --trade: expected a number in [0, 1]"), err
+    assert (results / "summary.json").read_bytes() == before
+
+
+def test_select_trade_minus_zero_is_zero(campaign, capsys):
+    study, results = campaign
+    capsys.readouterr()
+    assert main(["select", str(study), "--results", str(results), "--trade", "-0"]) == 0
+    out = capsys.readouterr().out
+    assert "trade 0 " in out and "-0" not in out, out

@@ -152,3 +152,16 @@ def test_a_good_panel_mesh_still_reads(tmp_path):
     mesh = read_panel_csv(_mesh_file(tmp_path, 2.0, b"# a comment\n"))
     # a cube-sphere of radius 2 m: the enclosed volume of its 54 flat panels is below 4/3 pi 2^3 = 33.5
     assert mesh.n_panels == 54 and 0.8 * 33.51 < mesh.enclosed_volume_m3 < 33.51
+
+
+def test_too_many_load_stations_is_one_line_before_any_trim(capsys):
+    """20 000 stations ran for more than 5 minutes (0.045 s of CPU each); 200 is the limit."""
+    from pathlib import Path
+
+    aircraft = Path(__file__).resolve().parents[2] / "studies" / "aircraft" / "bo105.yaml"
+    stations = ",".join(["0.5"] * 201)
+    capsys.readouterr()
+    code = main(["trim", str(aircraft), "--mass-kg", "2200", "--airspeed-kt", "80", "--rotor", "level3",
+                 "--loads", stations])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "--loads: expected at most 200 stations" in err[0], err

@@ -165,3 +165,20 @@ def test_too_many_load_stations_is_one_line_before_any_trim(capsys):
                  "--loads", stations])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and "--loads: expected at most 200 stations" in err[0], err
+
+
+# -- tie_break of an optimise step ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("options, words", [
+    # both tolerances: tie_tol won and tie_tol_pct was dropped without a word
+    ("tie_tol_pct: 1, tie_tol: 0.1", "pipeline.opt.tie_tol: expected tie_tol or tie_tol_pct, not both"),
+    # a tolerance with no tie-break output was ignored
+    ("tie_break: [], tie_tol: 0.1", "pipeline.opt.tie_break: expected outputs for the tolerance"),
+    # the message said the output had no sense in the study, which it has
+    ("sense: max", "pipeline.opt.sense: expected minimise or maximise, got 'max'"),
+])
+def test_contradictory_tie_break_options_are_refused(tmp_path, capsys, options, words):
+    step = f"  - {{name: opt, step: optimise, surrogate: rsm, objective: f1, {options}}}\n"
+    path = tmp_path / "study.yaml"
+    path.write_text(two_objective_study("recent", BASE + step), encoding="utf-8")
+    assert words in _validate(path, capsys)

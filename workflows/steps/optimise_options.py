@@ -150,6 +150,11 @@ class OptimiseSchema(SearchSchema):
         context = where(info)
         if self.sense is None and context is not None:
             objective_sense(self.objective, None, context, "sense")
+        if self.tie_tol is not None and self.tie_tol_pct is not None:  # tie_tol won silently (hostile10)
+            raise input_error("tie_tol", "tie_tol or tie_tol_pct, not both", self.tie_tol)
+        if self.tie_break == () and (self.tie_tol, self.tie_tol_pct) != (None, None):  # ignored before
+            raise input_error("tie_break", "outputs for the tolerance to break ties on (tie_break: [] has "
+                              "none)", [])
         names = self.tie_break or ()
         for i, name in enumerate(names):
             if name in names[:i]:

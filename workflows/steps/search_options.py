@@ -132,6 +132,6 @@ def objective_sense(name: str, raw_sense: Any, context: OptionContext | None, ke
     """The sense of objective ``name``: ``raw_sense`` if given, else the study's sense of the output."""
     sense = raw_sense if raw_sense is not None else (context.outputs.get(name) if context else None)
     if sense not in ("minimise", "maximise"):
-        raise input_error(key, f"minimise or maximise (output {name} has no sense in the study)", sense,
-                          none_given=True)
+        why = "" if raw_sense is not None else f" (output {name} has no sense in the study)"
+        raise input_error(key, f"minimise or maximise{why}", sense, none_given=True)
     return sense

@@ -305,3 +305,24 @@ def test_select_trade_minus_zero_is_zero(campaign, capsys):
     assert main(["select", str(study), "--results", str(results), "--trade", "-0"]) == 0
     out = capsys.readouterr().out
     assert "trade 0 " in out and "-0" not in out, out
+
+
+# -- study sensitivity: --jobs and --results as study run's ----------------------------------------------
+
+def test_sensitivity_jobs_are_capped_as_run_jobs(campaign, capsys):
+    """``--jobs 100000`` was accepted (Morris would start that many workers)."""
+    study, results = campaign
+    capsys.readouterr()
+    code = main(["sensitivity", str(study), "--results", str(results), "--jobs", "100000"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "--jobs: expected at most" in err[0], err
+    assert "--allow-oversubscribe" in err[0]
+
+
+def test_sensitivity_results_under_a_file_is_one_line(campaign, capsys):
+    """A ``NotADirectoryError`` traceback before."""
+    study, results = campaign
+    capsys.readouterr()
+    code = main(["sensitivity", str(study), "--results", str(results / "summary.json" / "x")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and err[0].startswith("study: error: --results:"), err

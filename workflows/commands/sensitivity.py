@@ -15,8 +15,14 @@ import json
 from typing import Any
 
 from simulators.errors import InputError
-from workflows.cli_options import add_results_argument, add_study_argument, load, positive_int
-from workflows.cli_options import results_dir as results_folder
+from workflows.cli_options import (
+    add_results_argument,
+    add_study_argument,
+    cpu_count,
+    jobs_option,
+    load,
+    writable_results_dir,
+)
 from workflows.sensitivity.options import METHODS, SensitivityOptions
 
 
@@ -25,7 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_study_argument(parser)
     parser.add_argument("--method", choices=METHODS, default=None, help="sobol or morris (default: the "
                         "study's sensitivity steps, else sobol)")
-    parser.add_argument("--jobs", default="2", metavar="N", help="worker processes for Morris (default 2)")
+    parser.add_argument("--jobs", default=None, metavar="N",
+                        help="worker processes for Morris (default 2, at most the CPU count)")
+    parser.add_argument("--allow-oversubscribe", action="store_true", help="allow --jobs above the CPU count")
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     add_results_argument(parser)
     parser.set_defaults(func=main)
@@ -56,10 +64,11 @@ def main(args: argparse.Namespace) -> int:
     from workflows.steps.sensitivity import SensitivityStep
     from workflows.summary_file import read_study_summary
 
-    jobs = positive_int(args.jobs, "--jobs")
+    # capped as `study run`'s (--jobs 100000 started that many Morris workers); the folder is checked
+    # writable before anything is computed (the results go into its summary.json)
+    jobs = min(2, cpu_count()) if args.jobs is None else jobs_option(args.jobs, args.allow_oversubscribe)
     study = load(args)
-    folder = results_folder(args, study)
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = writable_results_dir(args, study)
     summary = read_study_summary(folder, study.name)    # another study's summary: refused, kept
     if not summary:
         summary = {"study": study.name, "file": str(study.file), "steps": {}}

@@ -182,3 +182,19 @@ def test_contradictory_tie_break_options_are_refused(tmp_path, capsys, options, 
     path = tmp_path / "study.yaml"
     path.write_text(two_objective_study("recent", BASE + step), encoding="utf-8")
     assert words in _validate(path, capsys)
+
+
+@pytest.mark.parametrize("name", ["../../../../etc/passwd", "/tmp/elsewhere", "sub/naca0012"])
+def test_an_aerofoil_is_a_name_of_the_aerofoils_folder(tmp_path, name):
+    """``aerofoil: ../../etc/passwd`` resolved outside studies/aerofoils/ and the error named neither the
+    aircraft file nor ``rotor_level3.aerofoil``."""
+    from simulators.data_file import validate
+    from simulators.rotorcraft.schema.aircraft import RotorLevel3
+
+    with pytest.raises(InputError) as caught:
+        validate(RotorLevel3, {"sections": "leishman_beddoes", "aerofoil": name}, tmp_path / "heli.yaml",
+                 key="rotor_level3")
+    line = str(caught.value)
+    assert "heli.yaml" in line and "rotor_level3.aerofoil: expected an aerofoil name" in line, line
+    assert validate(RotorLevel3, {"sections": "leishman_beddoes", "aerofoil": "naca0012"}, None).aerofoil \
+        == "naca0012"

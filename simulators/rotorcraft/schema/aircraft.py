@@ -7,12 +7,12 @@ or ``omega_rad_s``. The ranges are the physical ones of a helicopter of the size
 
 from __future__ import annotations
 
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import model_validator
+from pydantic import Field, Strict, model_validator
 
 from simulators.rotorcraft.units import DEG_TO_RAD, RPM_TO_RAD_S
-from simulators.schema_types import NonEmptyText, Schema, input_error, integer, real
+from simulators.schema_types import Expected, NonEmptyText, Schema, input_error, integer, real
 
 #: ranges shared by the rotor blades' sections and the rotors (the same quantity, stated once)
 LiftSlope = real(1.0, 8.0)
@@ -183,6 +183,12 @@ class Surface(_Angles):
     wake_factor: real(0.0, 2.5)
 
 
+#: a file name of studies/aerofoils/ without ``.yaml``: no folder part, so ``../../etc/passwd`` cannot
+#: name a file outside it (hostile10: it did, and the error then named neither this file nor the key)
+AerofoilName = Annotated[str, Strict(), Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$", max_length=100),
+                         Expected("an aerofoil name of studies/aerofoils/ (letters, digits, '_', '.', '-')")]
+
+
 class RotorLevel3(Schema):
     """Options of the level-3 rotor (docs/rotor-level3.md): ``flap_modes`` 0 = the rigid level-1 flap
     mode, n >= 1 = the lowest n chapter-3 elastic flap modes of ``blade_structure``; blade stations
@@ -202,7 +208,7 @@ class RotorLevel3(Schema):
     peters_he_harmonics: integer(0, 8) = 4             # highest harmonic m (thesis: 8, i.e. 9 harmonics)
     peters_he_max_power: integer(1, 12) = 6            # highest radial power r^n (thesis: 12)
     sections: Literal["quasi_steady", "leishman_beddoes"] = "quasi_steady"
-    aerofoil: NonEmptyText | None = None               # studies/aerofoils/<name>.yaml (LB constants)
+    aerofoil: AerofoilName | None = None               # studies/aerofoils/<name>.yaml (LB constants)
     hub_moments: Literal["force_summation", "root_curvature"] = "force_summation"  # elastic modes
     precone_deg: real(-5.0, 10.0) = 0.0                # pre-cone of the hub (thesis Eq. 4.6b)
     kinematics: Literal["small_deflection", "rotation_chain"] = "small_deflection"  # element velocities

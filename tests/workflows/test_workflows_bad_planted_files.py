@@ -326,3 +326,19 @@ def test_sensitivity_results_under_a_file_is_one_line(campaign, capsys):
     code = main(["sensitivity", str(study), "--results", str(results / "summary.json" / "x")])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and err[0].startswith("study: error: --results:"), err
+
+
+def test_report_files_planted_as_links_are_replaced_not_written_through(campaign, tmp_path, capsys):
+    """``report/report.md`` and ``report/evaluations.csv`` planted as links to a user's file: the old
+    ``write_text`` / ``to_csv`` overwrote that file."""
+    study, results = campaign
+    folder = results / "report"
+    folder.mkdir()
+    victims = {name: _victim(tmp_path, name) for name in ("report.md", "evaluations.csv")}
+    for name, victim in victims.items():
+        (folder / name).symlink_to(victim)
+    capsys.readouterr()
+    assert main(["report", str(study), "--results", str(results), "--quiet", "--format", "md,csv"]) == 0
+    for name, victim in victims.items():
+        assert victim.read_text() == VICTIM_TEXT, name
+        assert (folder / name).is_file() and not (folder / name).is_symlink(), name

@@ -8,12 +8,14 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from simulators.atomic_file import atomic_writer
 from simulators.errors import InputError
 from workflows.cli_options import (
     add_results_argument,
     add_study_argument,
     existing_campaign,
     load,
+    writable_folder,
     writable_output,
 )
 
@@ -87,12 +89,22 @@ def main(args: argparse.Namespace) -> int:
         writable_output(args.output, "--output", create_folder=True)   # before the campaign is read
     study = load(args)
     folder = existing_campaign(args, study)
+    if not args.output:  # the default file goes into the campaign folder: checked before the table
+        writable_folder(folder, "--output", f"a writable folder for evaluations.{args.format} (or "
+                        "--output FILE elsewhere)")
     table = evaluations_table(study, folder, everything=args.all)
-    output = writable_output(str(args.output or folder / f"evaluations.{args.format}"), "--output",
-                             create_folder=True)
-    if args.format == "csv":
-        table.to_csv(output, index=False)
-    else:
-        table.to_parquet(output, index=False)
+    if args.output:
+        output = writable_output(args.output, "--output", create_folder=True)
+        if args.format == "csv":
+            table.to_csv(output, index=False)
+        else:
+            table.to_parquet(output, index=False)
+    else:  # in the (shared) campaign folder: a link planted there is replaced, never written through
+        output = folder / f"evaluations.{args.format}"
+        with atomic_writer(output) as handle:
+            if args.format == "csv":
+                handle.write(table.to_csv(index=False).encode("utf-8"))
+            else:
+                table.to_parquet(handle, index=False)
     print(f"{study.name}: {len(table)} evaluations -> {output}")
     return 0

@@ -14,7 +14,7 @@ import dataclasses
 import json
 
 from simulators.errors import InputError
-from workflows.cli_options import add_results_argument, add_study_argument, load
+from workflows.cli_options import add_results_argument, add_study_argument, load, writable_folder
 from workflows.cli_options import results_dir as results_folder
 
 
@@ -50,7 +50,9 @@ def _request(args: argparse.Namespace, objectives: list[str]):
             s = float(args.trade)
         except ValueError:
             raise InputError(None, "--trade", "a number in [0, 1]", got=args.trade) from None
-        return SelectRequest(trade=s)
+        if not 0.0 <= s <= 1.0:  # NaN included: named as the option, before the model is read
+            raise InputError(None, "--trade", "a number in [0, 1]", got=args.trade)
+        return SelectRequest(trade=s + 0.0)  # -0 -> 0
     if args.accept_increase is not None:
         name, sep, value = args.accept_increase.partition("=")
         if not sep:
@@ -110,6 +112,8 @@ def main(args: argparse.Namespace) -> int:
         raise InputError(study.file, "pipeline", "a pareto_model step (the study has none)")
     name = args.model or models[-1]
     summary = read_summary(folder)
+    if summary:  # the selection is written into summary.json: a read-only folder is refused before
+        writable_folder(folder, "--results", "a campaign folder the selection can be written to")
     steps = summary.get("steps", {}) if summary.get("study") == study.name else {}
     if name not in steps:
         raise InputError(

@@ -37,17 +37,49 @@ def periodic_response(forces: np.ndarray, frequencies_rad_s: np.ndarray, damping
     return q, qdot
 
 
-def project_lag_modes(model, result):
+def discrete_periodic_response(transition: np.ndarray, weights: np.ndarray,
+                               forces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(q, q')`` at the last sample of the periodic orbit of the march's own recursion (periodic
+    shooting in closed form): with the implicit stencil of :mod:`.modal_integrator`, ``x_{n+1} = T x_n +
+    g_n``, ``g_n = sum_j W_j F_{n-3+j}`` (indices modulo the revolution), the ``N``-periodic solution is,
+    per discrete Fourier harmonic ``z_k = exp(2 pi i k / N)``, ``X_k = (z_k I - T)^-1 G_k`` (the
+    monodromy ``x_0 = (I - T^N)^-1 sum T^(N-1-n) g_n`` written harmonic by harmonic). ``transition`` is
+    ``n_modes x 2 x 2``, ``weights`` ``5 x n_modes x 2`` (the ``"implicit"`` stencil), ``forces``
+    ``N x ... x n_modes`` (sample ``n`` at the end of step ``n``, the last at the end of the march).
+    Unlike :func:`periodic_response` (the continuous oscillator's), the orbit is the one the march
+    integrates, so a march started from it is periodic to round-off for that forcing."""
+    n = forces.shape[0]
+    rolled = np.stack([np.roll(forces, 3 - j, axis=0) for j in range(weights.shape[0])])  # F_{n-3+j}
+    g_q = np.einsum("jn...m,jm->n...m", rolled, weights[..., 0])
+    g_v = np.einsum("jn...m,jm->n...m", rolled, weights[..., 1])
+    gq_hat, gv_hat = np.fft.fft(g_q, axis=0), np.fft.fft(g_v, axis=0)
+    z = np.exp(2j * np.pi * np.fft.fftfreq(n, d=1.0 / n) / n).reshape((n,) + (1,) * (forces.ndim - 1))
+    t00, t01, t10, t11 = (transition[:, i, j] for i, j in ((0, 0), (0, 1), (1, 0), (1, 1)))
+    a, b, c, d = z - t00, -t01, -t10, z - t11  # z I - T
+    det = a * d - b * c
+    q_hat = (d * gq_hat - b * gv_hat) / det
+    v_hat = (-c * gq_hat + a * gv_hat) / det
+    return np.fft.ifft(q_hat, axis=0)[-1].real, np.fft.ifft(v_hat, axis=0)[-1].real
+
+
+def project_lag_modes(model, result, integrator=None):
     """The march's end state with the lag coordinates and rates of every blade replaced by the
-    periodic response to the last revolution's lag forcing (``result.generalised_forces``)."""
+    periodic response to the last revolution's lag forcing (``result.generalised_forces``): the
+    march's own discrete orbit (:func:`discrete_periodic_response`) when its ``integrator`` (the
+    :class:`.modal_integrator.DuhamelIntegrator` of all modes) is given, else the continuous
+    oscillator's (:func:`periodic_response`)."""
     if model.lag_modes is None or result.generalised_forces is None:
         return result.state
     nf = model.n_flap
     w = model.lag_modes.frequencies_rad_s
     if np.any(w <= 0.0):
         return result.state
-    q_lag, v_lag = periodic_response(result.generalised_forces[:, :, nf:], w, model.lag_modes.damping_ratios,
-                                     model.rotor.omega_rad_s)
+    forces = result.generalised_forces[:, :, nf:]
+    if integrator is None:
+        q_lag, v_lag = periodic_response(forces, w, model.lag_modes.damping_ratios, model.rotor.omega_rad_s)
+    else:
+        q_lag, v_lag = discrete_periodic_response(integrator.transition[nf:],
+                                                  integrator.weights["implicit"][:, nf:], forces)
     q, v = result.state.q.copy(), result.state.qdot.copy()
     q[:, nf:], v[:, nf:] = q_lag, v_lag
     return dataclasses.replace(result.state, q=q, qdot=v)

@@ -274,6 +274,12 @@ def _integrator(frequencies: tuple[float, ...], damping: tuple[float, ...], dt: 
     return duhamel_integrator(np.array(frequencies), np.array(damping), dt)
 
 
+def march_integrator(model: RotorModel, steps_per_rev: int):
+    """The modal propagator :func:`march` uses for ``model`` at ``steps_per_rev`` (cached)."""
+    dt = 2 * np.pi / steps_per_rev / model.rotor.omega_rad_s
+    return _integrator(tuple(model.frequencies_rad_s.tolist()), tuple(model.damping_ratios.tolist()), dt)
+
+
 def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, state: MarchState,
           n_revs: int = 4, steps_per_rev: int = 72, inflow=None) -> MarchResult:
     """March ``n_revs`` revolutions from ``state``; loads averaged over the last revolution. ``inflow``
@@ -284,7 +290,7 @@ def march(model: RotorModel, controls: Controls, flow: WindTunnelCondition, stat
     nb = rot.n_blades
     dpsi = 2 * np.pi / steps_per_rev
     dt = dpsi / rot.omega_rad_s
-    integ = _integrator(tuple(model.frequencies_rad_s.tolist()), tuple(model.damping_ratios.tolist()), dt)
+    integ = march_integrator(model, steps_per_rev)
     offsets = 2 * np.pi * np.arange(nb) / nb
     q, v, hist, psi = state.q, state.qdot, state.forces.copy(), state.psi
     lam_state = inflow.initial() if state.inflow is None else state.inflow

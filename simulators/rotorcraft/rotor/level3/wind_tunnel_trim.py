@@ -17,7 +17,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .periodic_projection import project_lag_modes
-from .rotor_march import Controls, MarchResult, MarchState, RotorModel, WindTunnelCondition, march
+from .rotor_march import (
+    Controls,
+    MarchResult,
+    MarchState,
+    RotorModel,
+    WindTunnelCondition,
+    march,
+    march_integrator,
+)
 
 
 @dataclass(frozen=True)
@@ -44,16 +52,31 @@ class TrimError(RuntimeError):
     """The wind-tunnel trim did not converge (reason in the message)."""
 
 
+#: a march whose periodicity error falls by less than this factor over two revolutions has stalled
+#: at its floor (the revolution-to-revolution scatter of dynamic stall, amplified by the lightly damped
+#: lag modes); accepted as periodic when that floor is below ``SCATTER_CEILING``
+STAGNATION_RATIO, SCATTER_CEILING, MIN_MARCHES = 0.9, 1e-2, 3
+
+
 def _periodic(model, controls, flow, state, steps_per_rev, tolerance, max_revs, inflow):
     """March two revolutions at a time until periodic (or ``max_revs``); between marches the lag modes
-    are projected on their periodic response (:mod:`.periodic_projection`)."""
-    revs = 0
+    are projected on the march's own periodic orbit for the last revolution's lag forcing
+    (:func:`.periodic_projection.discrete_periodic_response`). A march stops early at its floor: after
+    ``MIN_MARCHES`` marches, when the periodicity error is below ``SCATTER_CEILING`` and no longer falls
+    (``> STAGNATION_RATIO`` x the previous march's; a decaying transient falls by 3-10x per march,
+    Leishman-Beddoes scatter does not). The result's ``periodicity`` says what was reached."""
+    integrator = march_integrator(model, steps_per_rev)
+    revs, marches, previous = 0, 0, np.inf
     while True:
         res = march(model, controls, flow, state, n_revs=2, steps_per_rev=steps_per_rev, inflow=inflow)
-        revs += 2
+        revs, marches = revs + 2, marches + 1
         if res.periodicity < tolerance or revs >= max_revs:
             return res
-        state = project_lag_modes(model, res)
+        if (marches >= MIN_MARCHES and res.periodicity < SCATTER_CEILING
+                and res.periodicity > STAGNATION_RATIO * previous):
+            return res
+        previous = res.periodicity
+        state = project_lag_modes(model, res, integrator)
 
 
 def _residual(res: MarchResult, targets: TrimTargets, thrust_scale: float, moment_scale: float):

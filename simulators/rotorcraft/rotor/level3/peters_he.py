@@ -134,20 +134,21 @@ class PetersHeInflow:
         marches with steps too long for :meth:`step` (the high radial states are stiff)."""
         flow = flow_state(self.mean_inflow(states), advance_ratio, free_stream_inflow)
         lc, ls = self.basis.l_matrices(flow.skew_rad)
-        nc, n = self.n_cosine, self.n_states
-        # both blocks in one block-diagonal system (half the solver calls). A = -D L^-1 with
-        # D = diag(v / K): A s_0 = -D (L^-1 s_0), and with s_1 = L z the implicit side
-        # (I - h A / 2) s_1 = (L + h D / 2) z: two solves, no inverse
-        l_mat = np.zeros((n, n))
-        l_mat[:nc, :nc], l_mat[nc:, nc:] = lc, ls
-        v = np.full(n, flow.v)
-        v[0] = flow.vt
-        mass = np.concatenate([self.basis.mass_c, self.basis.mass_s])
-        d = v / mass
-        rhs = states - 0.5 * dpsi * d * np.linalg.solve(l_mat, states) + dpsi * 0.5 * tau / mass
-        implicit = l_mat.copy()
-        implicit[np.diag_indices(n)] += 0.5 * dpsi * d
-        return l_mat @ np.linalg.solve(implicit, rhs)
+        nc = self.n_cosine
+        # A = -D L^-1 with D = diag(v / K): A s_0 = -D (L^-1 s_0), and with s_1 = L z the implicit side
+        # (I - h A / 2) s_1 = (L + h D / 2) z: two solves per (cosine, sine) block, no inverse
+        out = np.empty_like(np.asarray(states, dtype=float))
+        blocks = ((slice(0, nc), lc, self.basis.mass_c), (slice(nc, None), ls, self.basis.mass_s))
+        for block, l_mat, mass in blocks:
+            v = np.full(mass.size, flow.v)
+            if block.start == 0:
+                v[0] = flow.vt
+            d = v / mass
+            s0 = states[block]
+            rhs = s0 - 0.5 * dpsi * d * np.linalg.solve(l_mat, s0) + dpsi * 0.5 * tau[block] / mass
+            implicit = l_mat + np.diag(0.5 * dpsi * d)
+            out[block] = l_mat @ np.linalg.solve(implicit, rhs)
+        return out
 
     def steady_states(self, tau, advance_ratio: float, free_stream_inflow: float) -> np.ndarray:
         """Steady solution ``alpha = L V^-1 tau / 2`` with the mass flow consistent with its own mean

@@ -96,8 +96,9 @@ class PetersHeBasis:
     def l_matrices(self, skew_rad: float) -> tuple[np.ndarray, np.ndarray]:
         """Cosine and sine L-matrices at wake skew angle ``skew_rad`` (X = tan(chi/2))."""
         x = np.tan(0.5 * float(skew_rad))
-        lc = (x**self.exp1_c + self.coef2_c * x**self.exp2_c) * self.gamma_c
-        ls = (x**self.exp1_s + self.coef2_s * x**self.exp2_s) * self.gamma_s
+        powers = x ** np.arange(2 * self.max_harmonic + 1)  # X^k once; the exponents are integers 0..2M
+        lc = (powers[self.exp1_c.astype(int)] + self.coef2_c * powers[self.exp2_c.astype(int)]) * self.gamma_c
+        ls = (powers[self.exp1_s.astype(int)] + self.coef2_s * powers[self.exp2_s.astype(int)]) * self.gamma_s
         return lc, ls
 
     def shape_functions(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -16,6 +16,7 @@ from simulators.rotorcraft.rotor.level1 import trim as level1
 
 from .aircraft_rotor import AircraftRotor, aircraft_rotor
 from .free_flight_trim import TrimError, trim_physical
+from .trim_continuation import continued_trim
 from .trim_outputs import level1_style_raw
 
 
@@ -26,10 +27,12 @@ def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c, warm_start: bool = T
     where level 3 failed) and ``errors`` the failure text per point ('' where converged). With the
     rotor wake on the body and ``warm_start``, each point's wake fixed point starts from the previous
     point's when that converged (``fuselage.wake_trims.level3_wake_trim``'s ``warm``: the deck hands
-    its nodes over as lines along the advance ratio)."""
+    its nodes over as lines along the advance ratio); without it, a point whose trim from level 1's
+    start fails is retried by continuation from the previous point when that converged."""
     n = c.weight.size
     rows, converged, errors = [], np.zeros(n, dtype=bool), []
     line: list = []           # (airspeed, wake fixed point) of the converged points before this one
+    previous = None           # (condition, solution) of the previous point when it converged
     for i in range(n):
         ci = c.take(np.array([i]))
         try:
@@ -40,18 +43,34 @@ def trim_nodes(aircraft: Aircraft, rotor: AircraftRotor, c, warm_start: bool = T
                 rows.append(raw)
                 line.append((speed, fixed))
             else:
-                sol = trim_physical(aircraft, rotor.model, ci, rotor.grid, steps_per_rev=rotor.steps_per_rev)
+                sol = _direct_or_continued(aircraft, rotor, ci, previous if warm_start else None)
                 rows.append(level1_style_raw(aircraft, sol, ci, rotor.grid))
+                previous = (ci, sol)
         except TrimError as error:
             x, _, _ = level1.solve(aircraft, ci, grid=rotor.grid)
             rows.append(level1.raw_outputs(aircraft, rotor.grid, x, ci))
             errors.append(str(error))
             line.clear()
+            previous = None
             continue
         converged[i] = True
         errors.append("")
     raw = {k: np.concatenate([np.atleast_1d(r[k]) for r in rows]) for k in rows[0]} if rows else {}
     return raw, converged, errors
+
+
+def _direct_or_continued(aircraft: Aircraft, rotor: AircraftRotor, c, previous):
+    """The trim at ``c`` from level 1's start; if that fails and the previous point converged, by
+    continuation from it (:mod:`.trim_continuation`); the error names both attempts."""
+    try:
+        return trim_physical(aircraft, rotor.model, c, rotor.grid, steps_per_rev=rotor.steps_per_rev)
+    except TrimError as direct:
+        if previous is None:
+            raise
+        try:
+            return continued_trim(aircraft, rotor, previous[0], previous[1], c)
+        except TrimError as continued:
+            raise TrimError(f"{direct}; {continued}") from continued
 
 
 def _wake_node(aircraft: Aircraft, rotor: AircraftRotor, c, warm):

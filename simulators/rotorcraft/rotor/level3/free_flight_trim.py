@@ -49,6 +49,8 @@ _MAX_STEP = np.array([0.05, 0.05, 0.05, 0.1, 0.05, 0.05])
 MAX_MARCHES = 40
 #: the loosest periodicity of an evaluation, and the factor on the residual's largest component
 LOOSE_PERIODICITY, PERIODICITY_FORCING = 1e-3, 0.1
+#: the shortest fraction of a fresh Jacobian's Newton step tried before the trim gives up (halving)
+MIN_DAMPING = 0.125
 
 
 @dataclass(frozen=True)
@@ -206,6 +208,7 @@ def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, 
     else:
         state, seed = march_from.result.state, march_from.inflow_states
     ev = problem.evaluate(x_start, state, seed, LOOSE_PERIODICITY)
+    fresh, damping = False, 1.0
     for it in range(1, max_iterations + 1):
         if np.max(np.abs(ev.residual)) < tolerance:
             if ev.periodicity_target <= periodicity:
@@ -215,18 +218,35 @@ def trim_physical(aircraft: Aircraft, model: RotorModel, c, grid: RotorGrid, *, 
         if problem.marches + N_TRIM + 1 > MAX_MARCHES:  # a deep-stall case: stop, never hang
             break
         step = -np.linalg.solve(jac, ev.residual)
-        step *= min(1.0, float(np.min(_MAX_STEP / (np.abs(step) + 1e-30))))
+        step *= damping * min(1.0, float(np.min(_MAX_STEP / (np.abs(step) + 1e-30))))
         new = problem.evaluate(ev.x + step, ev.result.state, ev.inflow_states, problem.loose(ev.residual))
         if np.linalg.norm(new.residual) >= np.linalg.norm(ev.residual):
-            jac = _level3_jacobian(problem, ev)
+            if not fresh:  # a Broyden Jacobian: refresh it by finite differences
+                jac, fresh, damping = _level3_jacobian(problem, ev), True, 1.0
+            elif damping > MIN_DAMPING:  # a fresh one: backtrack along its Newton direction
+                damping *= 0.5
+            else:
+                break  # no descent along the fresh Newton direction: no trim found from here
             continue
         jac += np.outer(new.residual - ev.residual - jac @ step, step) / (step @ step)
-        ev = new
+        ev, fresh, damping = new, False, 1.0
     if np.max(np.abs(ev.residual)) < tolerance and ev.periodicity_target <= periodicity:
         return FreeFlightSolution(ev.x, ev, x1, it, problem.marches)
-    raise TrimError(f"free-flight trim did not converge in {it} iterations / {problem.marches} marches "
-                    f"(max residual {np.max(np.abs(ev.residual)):.2e} at {float(c.airspeed[0]):.1f} m/s, "
-                    f"weight {float(c.weight[0]):.0f} N, periodicity {ev.result.periodicity:.1e})")
+    raise TrimError(_failure(aircraft, c, ev, it, problem.marches))
+
+
+def _failure(aircraft: Aircraft, c, ev: Evaluation, iterations: int, marches: int) -> str:
+    """Why a trim failed: residual, condition, periodicity, the blade loading ``C_W / sigma`` (weight over
+    ``rho A (Omega R)^2 sigma``) and, with Leishman-Beddoes sections, the share of blade elements shedding
+    a leading-edge vortex over the last revolution (retreating-blade stall)."""
+    mr = aircraft.main_rotor
+    loading = float(c.weight[0]) / (float(c.density[0]) * mr.area_m2 * mr.tip_speed_m_s**2 * mr.solidity)
+    shed = ev.result.vortex_shedding
+    stall = "" if shed is None else f", dynamic stall on {100 * float(np.mean(shed)):.1f} % of element-steps"
+    return (f"free-flight trim did not converge in {iterations} iterations / {marches} marches (max residual "
+            f"{np.max(np.abs(ev.residual)):.2e} at {float(c.airspeed[0]):.1f} m/s, "
+            f"weight {float(c.weight[0]):.0f} N, C_W/sigma {loading:.3f}, "
+            f"periodicity {ev.result.periodicity:.1e}{stall})")
 
 
 def _level3_jacobian(problem: _Problem, ev: Evaluation, step: float = 1e-4) -> np.ndarray:

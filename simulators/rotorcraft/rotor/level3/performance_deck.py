@@ -164,11 +164,17 @@ def _progress(total: int, desc: str):
 def node_lines(shape: tuple[int, int, int, int], jobs: int) -> list[np.ndarray]:
     """The flat indices of a (cw, mu, lc, mtip) node grid of ``shape`` grouped into lines along the
     advance ratio (ascending), each trimmed in order by one process so that a node's rotor-wake fixed
-    point starts from its neighbour's (:func:`.direct_trims.trim_nodes`); lines are halved while there
-    are fewer than two per process (both cores busy on a small grid)."""
+    point starts from its neighbour's (:func:`.direct_trims.trim_nodes`, which also continues a failed
+    node's trim from it); lines are halved while there are fewer than one per process (both cores busy
+    on a small grid), and on to two per process only while the halves keep two nodes or more (a node
+    alone in its line has no neighbour to continue from)."""
     flat = np.arange(int(np.prod(shape))).reshape(shape)
     lines = [flat[i, :, j, k] for i in range(shape[0]) for j in range(shape[2]) for k in range(shape[3])]
-    while len(lines) < 2 * jobs and max(line.size for line in lines) > 1:
+
+    def longest() -> int:
+        return max(line.size for line in lines)
+
+    while (len(lines) < jobs and longest() > 1) or (len(lines) < 2 * jobs and longest() >= 4):
         lines = [part for line in lines for part in np.array_split(line, 2) if part.size]
     return lines
 

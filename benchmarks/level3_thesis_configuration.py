@@ -9,9 +9,10 @@ increment on ``--nodes`` advance-ratio nodes, one node in weight, climb and tip 
 ones) and a short mission on it (take-off, a 100 kt cruise of about 11 km, landing) with its fuel and
 time. Decks go to a fresh cache folder (``ROTORSTUDY_CACHE_DIR`` set to a temporary directory unless
 given). A reduced deck measures the cost and the difference between the configurations along the
-advance ratio, not the deck's accuracy. Session 8: the thesis configuration's top node (mu = 0.36) does
-not converge (retreating-blade stall with Leishman-Beddoes sections) and the mission's look-ups next to
-it are trimmed directly, so its mission did not finish in 27 min (docs/validation.md).
+advance ratio, not the deck's accuracy. Session 8: the thesis configuration's top node (mu = 0.36) did
+not converge (retreating-blade stall with Leishman-Beddoes sections) and its mission did not finish in
+27 min; session 9: the node converges by continuation from its line's neighbour and the mission flies
+(docs/validation.md).
 
 Run from the repository root: ``python benchmarks/level3_thesis_configuration.py [--nodes 4]``.
 """

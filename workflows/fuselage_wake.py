@@ -110,7 +110,8 @@ def trimmed_wake(args: argparse.Namespace) -> TrimmedWake:
     transport = wake_transport_disc(base, u, v, w, v0)
     flow = base.flow
     onset = wake_onset(flow.mesh.centroid_m, flow.hub_m, disc_to_geometry(base),
-                       DiscInflow(v0, geometry.rotor_radius_m, kx, ky), transport, geometry.rotor_wake)
+                       DiscInflow(v0, geometry.rotor_radius_m, kx, ky), transport, geometry.rotor_wake,
+                       corners_m=flow.mesh.corners_m)
     wake = PanelWake(onset, downwash_m_s=v0, skew_rad=float(np.arccos(-transport[2])))
     alpha_f = float(np.arctan2(w, u))
     summary = {"model": geometry.rotor_wake, "inflow": aircraft.inflow.model, "passes": fixed.passes,

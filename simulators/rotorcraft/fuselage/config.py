@@ -47,7 +47,8 @@ MAX_PANELS = 6000  # the N x N tangency matrix and its point-source part: about 
 
 # the panel code's field evaluation, part of the deck keys (decks built with another are rebuilt)
 FIELD_MODEL = "grid-matrix-1"  # the rotor grid's field: exact / quadrupole influence matrix (level1.py)
-WAKE_MODEL = "fixed-point-1"  # the wake iteration (wake_trims.py), part of the deck keys with the wake on
+# the wake iteration (wake_trims.py) and the column rim (wake.py), part of the deck keys with the wake on
+WAKE_MODEL = "fixed-point-2"
 
 
 @dataclass(frozen=True)

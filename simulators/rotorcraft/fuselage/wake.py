@@ -15,6 +15,14 @@ its depth s below the disc:
   the disc, 2 v_i far below it, the momentum-theory far-wake doubling; Leishman 2006, sec. 2.14 /
   Johnson 1980, sec. 4.1).
 
+The column's edge is the disc's rim carried along d. A panel counts with the fraction of it under the
+column (:func:`column_fraction`: its corners' footprints on the disc, the radial extent inside the rim),
+not by its centroid alone: the centroid test switches a whole panel on or off when the rim crosses it,
+so that the wake term jumps with the trimmed attitude and the fixed point of :mod:`.wake_fixed_point`
+need not exist (a two-cycle at the rim was found on the deck, docs/fuselage.md, session 9); with the
+fraction the term is continuous in the wake direction and equals the centroid test wherever no panel
+straddles the rim.
+
 The disc distribution v_i(x, y) is :class:`DiscInflow`: uniform (level 1's and level 3's momentum
 inflow) or Drees' linear variation (level 1's ``inflow: drees``, Drees 1949, Leishman 2006 Table 3.2).
 :class:`TabulatedDiscInflow` carries any distribution given on a polar grid of the disc: the Peters-He
@@ -98,20 +106,56 @@ def development_factor(depth_m: np.ndarray, radius_m: float, development: str) -
 
 @dataclass(frozen=True)
 class WakeImpingement:
-    """Where the wake lines of the panel centroids meet the disc: ``hit`` (N,) panels under the wake,
-    disc coordinates ``x_m``, ``y_m`` (N,) of the meeting points and the depth ``depth_m`` (N,) of the
-    centroid below the disc plane."""
+    """Where the wake lines of the panel centroids meet the disc: ``hit`` (N,) panels under the wake
+    (at least in part), ``fraction`` (N,) the part of each under it (:func:`column_fraction`; the
+    centroid test, 0 or 1, without corners), disc coordinates ``x_m``, ``y_m`` (N,) of the meeting
+    points and the depth ``depth_m`` (N,) of the centroid below the disc plane."""
 
     hit: np.ndarray
     x_m: np.ndarray
     y_m: np.ndarray
     depth_m: np.ndarray
+    fraction: np.ndarray
+
+
+def column_fraction(corners_disc: np.ndarray, centroids_disc: np.ndarray, directions: np.ndarray,
+                    radius_m: float) -> np.ndarray:
+    """(K, P): the part of each panel under the wake column of each of K transport directions
+    (``directions`` (K, 3) unit, disc axes; a row with a non-negative normal component has no column on
+    the body). Panels with the centroid above the disc plane get 0. A panel whose corners' footprints
+    (each corner followed back along d to the disc plane) lie all inside / outside the rim gets 1 / 0;
+    one straddling the rim gets the radial part of its footprint inside, (R - rho_min) / (rho_max -
+    rho_min), a linear estimate of its area fraction that is continuous in d. Only the panels within
+    reach of the rim (centroid footprint within the largest corner offset, stretched by the projection
+    along d: |e| (1 + 1 / |d_n|)) are projected corner by corner."""
+    d = np.atleast_2d(np.asarray(directions, dtype=float))
+    down = d[:, 2] < 0.0
+    dz = np.where(down, d[:, 2], -1.0)
+    cz = centroids_disc[:, 2]
+    t = cz[None, :] / dz[:, None]                                         # > 0 below the disc
+    x = centroids_disc[None, :, 0] - t * d[:, :1]
+    y = centroids_disc[None, :, 1] - t * d[:, 1:2]
+    rho = np.hypot(x, y)
+    valid = down[:, None] & (cz < 0.0)[None, :]
+    fraction = np.where(valid & (rho <= radius_m), 1.0, 0.0)
+    offset = np.max(np.linalg.norm(corners_disc - centroids_disc[:, None, :], axis=-1), axis=1)   # (P,)
+    reach = offset[None, :] * (1.0 + 1.0 / np.abs(dz))[:, None]
+    kk, pp = np.nonzero(valid & (np.abs(rho - radius_m) < reach))
+    if kk.size:
+        corners = corners_disc[pp]                                        # (M, 4, 3)
+        tc = corners[..., 2] / dz[kk, None]
+        rc = np.hypot(corners[..., 0] - tc * d[kk, 0, None], corners[..., 1] - tc * d[kk, 1, None])
+        lo, hi = rc.min(axis=1), rc.max(axis=1)
+        fraction[kk, pp] = np.clip((radius_m - lo) / np.maximum(hi - lo, 1e-12 * radius_m), 0.0, 1.0)
+    return fraction
 
 
 def impingement(centroids_m: np.ndarray, hub_m: np.ndarray, disc_to_geometry: np.ndarray, radius_m: float,
-                transport_disc: np.ndarray) -> WakeImpingement:
+                transport_disc: np.ndarray, corners_m: np.ndarray | None = None) -> WakeImpingement:
     """Follow each centroid back along the wake transport direction ``transport_disc`` (disc axes: t
-    downstream, lateral, n up; its n component negative) to the disc plane."""
+    downstream, lateral, n up; its n component negative) to the disc plane; with the panels'
+    ``corners_m`` (N, 4, 3) the fraction under the column is :func:`column_fraction`'s, without them
+    the centroid test."""
     d = (np.asarray(centroids_m) - hub_m) @ disc_to_geometry          # centroids in disc axes
     direction = np.asarray(transport_disc, dtype=float)
     if direction[2] >= 0.0:
@@ -119,17 +163,23 @@ def impingement(centroids_m: np.ndarray, hub_m: np.ndarray, disc_to_geometry: np
     t = d[:, 2] / direction[2]                                          # > 0 below the disc
     x = d[:, 0] - t * direction[0]
     y = d[:, 1] - t * direction[1]
-    hit = (t > 0.0) & (x * x + y * y <= radius_m * radius_m)
-    return WakeImpingement(hit, x, y, -d[:, 2])
+    if corners_m is None:
+        fraction = ((t > 0.0) & (x * x + y * y <= radius_m * radius_m)).astype(float)
+    else:
+        fraction = column_fraction((np.asarray(corners_m) - hub_m) @ disc_to_geometry, d, direction[None],
+                                   radius_m)[0]
+    return WakeImpingement(fraction > 0.0, x, y, -d[:, 2], fraction)
 
 
 def wake_onset(centroids_m: np.ndarray, hub_m: np.ndarray, disc_to_geometry: np.ndarray,
-               inflow: DiscInflow, transport_disc: np.ndarray, development: str = "disc") -> np.ndarray:
+               inflow: DiscInflow, transport_disc: np.ndarray, development: str = "disc",
+               corners_m: np.ndarray | None = None) -> np.ndarray:
     """Onset velocity (N, 3, geometry axes, m/s) that the wake adds at the panel centroids: minus
-    v_i(q) f(s) times the disc normal at the panels under the wake, zero elsewhere."""
-    hit = impingement(centroids_m, hub_m, disc_to_geometry, inflow.radius_m, transport_disc)
+    v_i(q) f(s) times the disc normal, times the part of the panel under the wake (:func:`impingement`),
+    zero elsewhere."""
+    hit = impingement(centroids_m, hub_m, disc_to_geometry, inflow.radius_m, transport_disc, corners_m)
     speed = np.where(hit.hit, inflow.at(hit.x_m, hit.y_m)
-                     * development_factor(hit.depth_m, inflow.radius_m, development), 0.0)
+                     * development_factor(hit.depth_m, inflow.radius_m, development), 0.0) * hit.fraction
     return -speed[:, None] * disc_to_geometry[:, 2][None, :]
 
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from simulators.rotorcraft.fuselage.frames import DISC_TO_HUB
 from simulators.rotorcraft.fuselage.level1 import Level1Interference
-from simulators.rotorcraft.fuselage.wake import DiscInflow, development_factor, wake_onset
+from simulators.rotorcraft.fuselage.wake import DiscInflow, column_fraction, development_factor, wake_onset
 
 
 def disc_to_geometry(base: Level1Interference) -> np.ndarray:
@@ -50,7 +50,8 @@ def wake_inflow_ratio(base: Level1Interference, u_m_s: float, v_m_s: float, w_m_
     flow = base.flow
     rot = disc_to_geometry(base)
     onset = wake_onset(flow.mesh.centroid_m, flow.hub_m, rot, inflow,
-                       wake_transport_disc(base, u_m_s, v_m_s, w_m_s, inflow.v0_m_s), development)
+                       wake_transport_disc(base, u_m_s, v_m_s, w_m_s, inflow.v0_m_s), development,
+                       corners_m=flow.mesh.corners_m)
     if not np.any(onset):
         return np.zeros(base.shape)
     rhs = -np.einsum("ij,ij->i", onset, flow.mesh.normal)
@@ -75,9 +76,9 @@ def wake_inflow_ratios(base: Level1Interference, u_m_s, v_m_s, w_m_s, v0_m_s, kx
     t = local[None, :, 2] / np.where(down, d[:, 2], -1.0)[:, None]               # > 0 below the disc
     x = local[None, :, 0] - t * d[:, :1]
     y = local[None, :, 1] - t * d[:, 1:2]
-    hit = down[:, None] & (t > 0.0) & (x * x + y * y <= radius * radius)
+    fraction = column_fraction((flow.mesh.corners_m - flow.hub_m) @ rot, local, d, radius)   # (K, P)
     factor = development_factor(-local[:, 2], radius, development)               # (P,)
-    speed = np.where(hit, v0[:, None] * (1.0 + (kx[:, None] * x + ky[:, None] * y) / radius) * factor, 0.0)
+    speed = v0[:, None] * (1.0 + (kx[:, None] * x + ky[:, None] * y) / radius) * factor * fraction
     rhs = speed * (flow.mesh.normal @ rot[:, 2])[None, :]                         # -n . (-speed n_disc)
     return (rhs @ wake_response(base).T / tip_speed_m_s).reshape((-1,) + base.shape)
 

@@ -80,3 +80,67 @@ def iterate_wake(trim_pass: Callable[[np.ndarray | None], WakeState], *, toleran
         if changes[-1] < tolerance:
             return WakeFixedPoint(state.raw, term, passes, tuple(changes), True, state.solution)
     return WakeFixedPoint(state.raw, term, max_passes, tuple(changes), False, state.solution)
+
+
+@dataclass(frozen=True)
+class WakeBatchFixedPoint:
+    """The result of :func:`iterate_wake_batch` for K conditions: each condition's outputs of its last
+    trim (``raw``, arrays (K,)), the wake term that trim used (``wake_term`` (K, ...)), its number of
+    trims (``node_passes``), its last change and whether it met the tolerance (``node_change``,
+    ``converged``, (K,)); ``passes`` is the number of batched passes and ``changes`` the largest change
+    among the conditions still iterating at each pass."""
+
+    raw: dict[str, np.ndarray]
+    wake_term: np.ndarray
+    node_passes: np.ndarray
+    node_change: np.ndarray
+    converged: np.ndarray
+    changes: tuple[float, ...]
+
+    @property
+    def passes(self) -> int:
+        return int(self.node_passes.max())
+
+    @property
+    def change(self) -> float:
+        """The largest last change over the conditions: below the tolerance when all converged."""
+        return float(self.node_change.max())
+
+
+def iterate_wake_batch(trim_pass: Callable[[np.ndarray, np.ndarray | None], WakeState], n: int, *,
+                       tolerance: float = TOLERANCE, max_passes: int = MAX_PASSES) -> WakeBatchFixedPoint:
+    """:func:`iterate_wake` for ``n`` independent conditions trimmed in batches, with the stopping rule
+    applied to each condition on its own: condition i stops at its first pass p >= 2 with ``max |T_{k+1}
+    - T_k|`` over its own grid below ``tolerance`` and keeps that pass's trim; only the conditions still
+    iterating are trimmed again. ``trim_pass(index, term)`` trims the conditions ``index`` (int array)
+    with the wake terms ``term`` (len(index), ...), None for the free-stream pass, and returns their
+    :class:`WakeState` (``raw`` arrays and ``next_term`` with len(index) rows). So one condition that
+    cannot meet the tolerance is reported alone (``converged`` False) and costs the others nothing."""
+    if not tolerance > 0.0 or max_passes < 2:
+        raise ValueError("tolerance must be positive and max_passes at least 2")
+    index = np.arange(n)
+    state = trim_pass(index, None)
+    raw = {key: np.array(value, copy=True) for key, value in state.raw.items()}
+    next_term = np.array(state.next_term, dtype=float, copy=True)
+    used = np.zeros_like(next_term)
+    axes = tuple(range(1, next_term.ndim))
+    node_change = np.max(np.abs(next_term), axis=axes)                   # |T_1 - T_0|
+    node_passes = np.ones(n, dtype=int)
+    converged = np.zeros(n, dtype=bool)
+    changes = [float(node_change.max(initial=0.0))]
+    active = index
+    for passes in range(2, max_passes + 1):
+        if not active.size:
+            break
+        state = trim_pass(active, next_term[active])
+        used[active] = next_term[active]
+        change = np.max(np.abs(np.asarray(state.next_term, float) - used[active]), axis=axes)
+        for key, value in state.raw.items():
+            raw[key][active] = value
+        next_term[active] = state.next_term
+        node_change[active], node_passes[active] = change, passes
+        changes.append(float(change.max()))
+        done = change < tolerance
+        converged[active[done]] = True
+        active = active[~done]
+    return WakeBatchFixedPoint(raw, used, node_passes, node_change, converged, tuple(changes))

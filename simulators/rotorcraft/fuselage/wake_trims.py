@@ -30,7 +30,13 @@ from simulators.rotorcraft.fuselage.wake_coupling import (
     wake_inflow_ratio,
     wake_inflow_ratios,
 )
-from simulators.rotorcraft.fuselage.wake_fixed_point import WakeFixedPoint, WakeState, iterate_wake
+from simulators.rotorcraft.fuselage.wake_fixed_point import (
+    WakeBatchFixedPoint,
+    WakeFixedPoint,
+    WakeState,
+    iterate_wake,
+    iterate_wake_batch,
+)
 
 #: residual and periodicity of the first level-3 trim of a wake fixed point (with T_0 = 0 or a warm
 #: start's term): that pass is never the answer (:func:`.wake_fixed_point.iterate_wake` accepts from
@@ -89,30 +95,55 @@ def _with_term(grid, base, term):
     return grid if term is None else dataclasses.replace(grid, fuselage=WakeCoupledInterference(base, term))
 
 
-def level1_wake_trim(aircraft, grid, c, solve, raw_outputs) -> WakeFixedPoint:
+def _solve_from(solve, aircraft, grid, c, x0, warm):
+    """Level 1's ``solve`` of the conditions ``c``, started from ``x0`` where ``warm`` (the previous
+    pass's converged trim of the condition) and from the trim's own start elsewhere; a warm start that
+    does not converge is retried cold."""
+    n = int(c.weight.size)
+    x, converged = np.zeros((n, x0.shape[1])), np.zeros(n, dtype=bool)
+    if warm.any():
+        w = np.flatnonzero(warm)
+        x[w], converged[w], _ = solve(aircraft, c.take(w), grid=grid, x0=x0[w])
+    cold = np.flatnonzero(~converged)
+    if cold.size:
+        x[cold], converged[cold], _ = solve(aircraft, c.take(cold), grid=grid)
+    return x, converged
+
+
+def level1_wake_trim(aircraft, grid, c, solve, raw_outputs) -> WakeBatchFixedPoint:
     """Level-1 trims of the physical conditions ``c`` (level 1's ``Condition``) on ``grid`` (its
-    ``fuselage``: the free-stream interference) with the wake at its fixed point, all conditions in
-    one batched trim per pass (the wake terms ride on the condition, ``Condition.fuselage_lambda``);
-    ``solve`` and ``raw_outputs`` are level 1's. ``raw`` gains ``converged`` (1.0 where the last trim
-    converged); the tolerance holds for every condition."""
+    ``fuselage``: the free-stream interference) with the wake at its fixed point, the conditions still
+    iterating in one batched trim per pass (the wake terms ride on the condition,
+    ``Condition.fuselage_lambda``), each stopped by the tolerance on its own term
+    (:func:`.wake_fixed_point.iterate_wake_batch`) and each pass's trim started from the condition's
+    previous converged trim (:func:`_solve_from`); ``solve`` and ``raw_outputs`` are level 1's.
+    ``raw`` gains ``converged`` (1.0 where the condition's last trim converged)."""
     base, vt = grid.fuselage, aircraft.main_rotor.tip_speed_m_s
     development = aircraft.fuselage_geometry.rotor_wake
     c = _broadcast(c)
+    n = int(c.weight.size)
+    last: dict[str, np.ndarray] = {}
 
-    def trim_pass(term):
-        cc = c if term is None else dataclasses.replace(c, fuselage_lambda=term)
-        x, converged, _ = solve(aircraft, cc, grid=grid)
+    def trim_pass(index, term):
+        cc = c.take(index)
+        if term is None:
+            x, converged, _ = solve(aircraft, cc, grid=grid)
+            last["x"], last["ok"] = np.zeros((n, x.shape[1])), np.zeros(n, dtype=bool)
+        else:
+            cc = dataclasses.replace(cc, fuselage_lambda=term)
+            x, converged = _solve_from(solve, aircraft, grid, cc, last["x"][index], last["ok"][index])
+        last["x"][index], last["ok"][index] = x, converged
         raw = raw_outputs(aircraft, grid, x, cc)
         raw["converged"] = converged.astype(float)
         v0, kx, ky = level1_inflow_coefficients(aircraft, raw)
-        return WakeState(raw, wake_inflow_ratios(base, *_wind(c, raw), v0, kx, ky, vt, development))
+        return WakeState(raw, wake_inflow_ratios(base, *_wind(cc, raw), v0, kx, ky, vt, development))
 
-    return iterate_wake(trim_pass)
+    return iterate_wake_batch(trim_pass, n)
 
 
 def level1_wake_raw(aircraft, grid, c, solve, raw_outputs) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """:func:`level1_wake_trim`: the raw outputs and where both the trim and the wake iteration
-    converged."""
+    converged, condition by condition."""
     fixed = level1_wake_trim(aircraft, grid, c, solve, raw_outputs)
     raw = dict(fixed.raw)
     converged = (raw.pop("converged") == 1.0) & fixed.converged

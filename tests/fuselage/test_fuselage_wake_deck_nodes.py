@@ -170,3 +170,27 @@ def test_the_trim_that_stalled_from_its_cold_start_is_warm_started_from_the_prev
     used = dataclasses.replace(c, fuselage_lambda=fixed.wake_term)
     x = np.array([[fixed.raw[k][0] for k in level1.STATE_KEYS]])
     assert np.max(np.abs(level1._balance(ac, grid, x, used))) < 1e-6
+
+
+def test_a_wake_leaving_the_disc_upwards_puts_no_column_on_the_body_in_both_paths(wake_aircraft):
+    # steep descent at low speed (1 500 fpm up through the disc against an induced velocity of 5 m/s):
+    # the transport (relative wind plus induced velocity) points up, no panel is under the column; the
+    # single-condition path (level 3's) raised on main where the batched one (level 1's) gave zero
+    from simulators.rotorcraft.fuselage.wake import DiscInflow
+    from simulators.rotorcraft.fuselage.wake_coupling import (
+        wake_inflow_ratio,
+        wake_inflow_ratios,
+        wake_transport_disc,
+    )
+    from simulators.rotorcraft.rotor.level1.aircraft_grid import aircraft_grid
+
+    ac = wake_aircraft
+    base, vt, radius = aircraft_grid(ac).fuselage, ac.main_rotor.tip_speed_m_s, ac.main_rotor.radius_m
+    # body velocities u forward, w down (descent): 1 500 fpm descent; 200 fpm descent near hover
+    for u, w, v0 in ((1.0, 7.6, 5.0), (1.0, 1.0, 5.0)):
+        transport = wake_transport_disc(base, u, 0.0, w, v0)
+        one = wake_inflow_ratio(base, u, 0.0, w, DiscInflow(v0, radius), vt)
+        batch = wake_inflow_ratios(base, [u], [0.0], [w], [v0], [0.0], [0.0], vt)[0]
+        np.testing.assert_allclose(one, batch, atol=1e-12)
+        assert (transport[2] >= 0.0) == (w > v0)
+        assert not np.any(one) if w > v0 else np.abs(one).max() > 100 * TOLERANCE

@@ -46,11 +46,15 @@ def wake_response(base: Level1Interference) -> np.ndarray:
 
 def wake_inflow_ratio(base: Level1Interference, u_m_s: float, v_m_s: float, w_m_s: float,
                       inflow: DiscInflow, tip_speed_m_s: float, development: str = "momentum") -> np.ndarray:
-    """Inflow ratio (n_radial, n_azimuth), positive down, that the wake-on-body adds at the grid."""
+    """Inflow ratio (n_radial, n_azimuth), positive down, that the wake-on-body adds at the grid; zero
+    when the wake leaves the disc upwards (steep descent: no column on the body, as in
+    :func:`wake_inflow_ratios`)."""
     flow = base.flow
     rot = disc_to_geometry(base)
-    onset = wake_onset(flow.mesh.centroid_m, flow.hub_m, rot, inflow,
-                       wake_transport_disc(base, u_m_s, v_m_s, w_m_s, inflow.v0_m_s), development,
+    transport = wake_transport_disc(base, u_m_s, v_m_s, w_m_s, inflow.v0_m_s)
+    if transport[2] >= 0.0:
+        return np.zeros(base.shape)
+    onset = wake_onset(flow.mesh.centroid_m, flow.hub_m, rot, inflow, transport, development,
                        corners_m=flow.mesh.corners_m)
     if not np.any(onset):
         return np.zeros(base.shape)

@@ -13,8 +13,10 @@ over the rotor grid, ``max |T_{k+1} - T_k|`` (inflow ratio, a fraction of the ti
 (``converged`` False), never hidden. The contraction is strong (the wake term is a fraction of the
 induced inflow, which the body changes by a few per cent), so two or three passes are typical.
 
-:func:`iterate_wake` is the iteration for any trim (a callable of the wake term); the level-1 and
-level-3 trims of one condition are in :mod:`.wake_trims`.
+:func:`iterate_wake` is the iteration for any trim (a callable of the wake term);
+:func:`iterate_wake_batch` the same for a batch of independent conditions, each stopped on its own
+change (level 1's deck batches: one condition that cannot meet the tolerance is flagged alone); the
+level-1 and level-3 trims are in :mod:`.wake_trims`.
 """
 
 from __future__ import annotations

@@ -161,9 +161,13 @@ def _candidates(active: Sequence[PointRefinement], obj: _Objectives, hooks: Poin
 
 
 def _regression_candidates(active: Sequence[PointRefinement], hooks: PointHooks, names: Sequence[str],
-                           signs: np.ndarray, span: np.ndarray) -> tuple[list, list, list]:
+                           signs: np.ndarray, span: np.ndarray, criticality: float = 0.0,
+                           threshold_pct: float = 0.0) -> tuple[list, list, list]:
     """Per active point the step of :func:`regression_step` on every simulation (``hooks.data``);
-    a point whose step is its centre (critical for the models) is made inactive and left out."""
+    a point whose step is its centre, or whose models predict a decrease of ``t`` in its box of at
+    most ``criticality`` (> 0: the criticality test of Conn, Scheinberg & Vicente 2009, ch. 10), is
+    critical for the models: made inactive and left out; with ``criticality`` > 0 it is then
+    ``converged`` when its error is within ``threshold_pct``."""
     X, Y = hooks.data()
     U = hooks.to_unit(np.asarray(X, float))
     F = np.column_stack([np.asarray(Y[n], float) for n in names]) * signs
@@ -172,8 +176,12 @@ def _regression_candidates(active: Sequence[PointRefinement], hooks: PointHooks,
         uc = hooks.to_unit(p.x[None])[0]
         f_centre = np.array([p.simulated[n] for n in names], dtype=float) * signs
         u, t_model = regression_step(U, F, uc, f_centre, p.reference, span, p.radius)
-        if np.array_equal(u, uc):
+        if criticality > 0 and p.t - t_model <= criticality:   # the criticality step: a local model
+            u, t_model = regression_step(U, F, uc, f_centre, p.reference, span, p.radius,
+                                         scale=p.radius * np.sqrt(uc.size))
+        if np.array_equal(u, uc) or (criticality > 0 and p.t - t_model <= criticality):
             p.active = False
+            p.converged = p.converged or (criticality > 0 and p.error_pct <= threshold_pct)
             continue
         kept.append(p)
         cands.append(hooks.from_unit(u[None])[0])
@@ -183,12 +191,17 @@ def _regression_candidates(active: Sequence[PointRefinement], hooks: PointHooks,
 
 def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], signs: np.ndarray,
                   span: np.ndarray, hooks: PointHooks, *, threshold_pct: float, sweeps: int,
-                  model: str = "surfaces") -> int:
-    """Run the sweeps (module docstring) on ``points`` (updated in place); returns the simulations.
-    ``model``: ``surfaces`` (the refitted surfaces, corrected at the centre) or ``regression`` (first-
-    order models of the simulations: :mod:`workflows.search.front_points_regression`; the radius is
-    doubled after a step whose simulated decrease is at least 3/4 of the predicted one, Conn,
-    Scheinberg & Vicente 2009, ch. 10, up to the whole cube)."""
+                  model: str = "surfaces", criticality: float = 0.0) -> int:
+    """Run the sweeps (module docstring) on ``points`` (updated in place); returns the simulations
+    (at most ``sweeps`` times the points). ``model``: ``surfaces`` (the refitted surfaces, corrected at
+    the centre) or ``regression`` (first-order models of the simulations:
+    :mod:`workflows.search.front_points_regression`; the radius is doubled after a step whose simulated
+    decrease is at least 3/4 of the predicted one, Conn, Scheinberg & Vicente 2009, ch. 10, up to the
+    whole cube). ``criticality`` > 0 (regression only): a point stops only when the models' predicted
+    decrease of its ``t`` in its box is at most ``criticality`` (a fraction of the front's span), not
+    when the surfaces agree with a candidate's simulation: surfaces that agree with the simulations
+    at a point held on a bound by a wrong slope leave it off the front, which the models' slope,
+    fitted on the simulations, sees; only steps that lower the simulated ``t`` are taken."""
     names = list(objectives)
 
     def objs(values) -> np.ndarray:
@@ -202,7 +215,8 @@ def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], 
         surfaces = hooks.refit()
         obj = _Objectives(hooks, surfaces, names, signs)
         if model == "regression":
-            active, cands, predicted_gain = _regression_candidates(active, hooks, names, signs, span)
+            active, cands, predicted_gain = _regression_candidates(active, hooks, names, signs, span,
+                                                                   criticality, threshold_pct)
             probes = [False] * len(active)
             if not active:
                 break
@@ -226,7 +240,7 @@ def refine_points(points: Sequence[PointRefinement], objectives: Sequence[str], 
                 if err <= threshold_pct:
                     p.error_pct, p.converged, p.active = err, True, False
                 continue
-            agree = np.isfinite(t) and t <= p.t + threshold_pct / 100.0
+            agree = np.isfinite(t) and t <= p.t + threshold_pct / 100.0 and not criticality > 0
             if accepted or (agree and err <= threshold_pct):
                 p.x, p.predicted, p.simulated, p.error_pct, p.t = x, pred, sim, err, min(t, p.t)
             if agree and err <= threshold_pct:

@@ -19,7 +19,16 @@ r_j + g_j . dx) / span_j`` in the box of half-width ``radius`` and the bounds, w
 ``r`` the point's predicted objectives (on its NBI quasi-normal line, whose direction in normalised
 objectives is this ``max``'s: the step is the NBIm subproblem of the point's weight vector on the
 models), is a linear programme (solved by HiGHS, deterministic). Its optimal value is the models'
-predicted ``t``; when it predicts no decrease the centre is critical for the models (no step)."""
+predicted ``t``; when it predicts no decrease the centre is critical for the models (no step).
+
+The median-distance weights make the slope a nearly global one: at a centre near a bound a bowl's
+minimum inside the cube can have a fitted slope of about 0 (critical) although the simulations near
+the centre fall. The criticality step of Conn, Scheinberg & Vicente (2009, ch. 10.3) does not stop on
+such a model: it makes the model accurate in a smaller region first. Here (``point_criticality``) a
+centre critical on the median-distance model is tested again on a local one, half weight at the
+trust region's half-diagonal ``radius sqrt(d)`` (the simulations inside the box dominate), and is
+critical only when both predict no decrease beyond the tolerance; no simulation is added for it, the
+local model's own steps add the nearby simulations it uses."""
 
 from __future__ import annotations
 
@@ -27,23 +36,28 @@ import numpy as np
 from scipy.optimize import linprog
 
 
-def regression_gradients(U: np.ndarray, F: np.ndarray, centre: np.ndarray) -> np.ndarray:
+def regression_gradients(U: np.ndarray, F: np.ndarray, centre: np.ndarray,
+                         scale: float | None = None) -> np.ndarray:
     """Weighted least-squares slopes (k, d) of the columns of ``F`` (n, k) over the designs ``U``
-    (n, d, unit cube) around ``centre`` (module docstring); needs n > d."""
+    (n, d, unit cube) around ``centre`` (module docstring), half weight at the distance ``scale``
+    (None: the median distance); needs n > d."""
     dist = np.linalg.norm(U - centre, axis=1)
-    w = 1.0 / (1.0 + (dist / max(float(np.median(dist)), 1e-12)) ** 2)
+    scale = float(np.median(dist)) if scale is None else scale
+    w = 1.0 / (1.0 + (dist / max(scale, 1e-12)) ** 2)
     A = np.column_stack([np.ones(len(U)), U - centre]) * w[:, None]
     coef = np.linalg.lstsq(A, F * w[:, None], rcond=None)[0]
     return coef[1:].T
 
 
 def regression_step(U: np.ndarray, F: np.ndarray, centre: np.ndarray, f_centre: np.ndarray,
-                    reference: np.ndarray, span: np.ndarray, radius: float) -> tuple[np.ndarray, float]:
+                    reference: np.ndarray, span: np.ndarray, radius: float,
+                    scale: float | None = None) -> tuple[np.ndarray, float]:
     """The trust-region candidate (unit cube) and the models' ``t`` there (module docstring).
     ``U``, ``F``: every simulation (designs in the unit cube, minimised objectives); ``f_centre``: the
     centre's simulated objectives; ``reference``: the point's PS reference. Returns the centre itself
-    and its ``t`` when the linear programme finds no decrease or fails."""
-    G = regression_gradients(U, F, centre) / span[:, None]
+    and its ``t`` when the linear programme finds no decrease or fails. ``scale``: the weights' half
+    distance (:func:`regression_gradients`)."""
+    G = regression_gradients(U, F, centre, scale) / span[:, None]
     b = (f_centre - reference) / span
     t_centre = float(np.max(b))
     n = centre.size

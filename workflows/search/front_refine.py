@@ -32,7 +32,10 @@ class FrontRefinement:
     again with the step's ``points`` on the reported round's surfaces, ``workflows.steps.pareto``);
     ``point_model``: the per-point trust regions' models, ``surfaces`` or ``regression``
     (:mod:`workflows.search.front_points_regression`); ``point_radius``: their first half-width (unit
-    cube)."""
+    cube); ``point_criticality`` > 0 (regression only): every simulated front point gets a trust
+    region, stopped when the models' predicted decrease is at most this fraction of the front's span
+    (:func:`workflows.search.front_points_refine.refine_points`; 0: the points above the threshold,
+    stopped when the surfaces agree)."""
 
     max_error_pct: float = 0.5
     budget: int = 60
@@ -44,6 +47,7 @@ class FrontRefinement:
     points: int | None = None
     point_model: str = "surfaces"
     point_radius: float = 0.1
+    point_criticality: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -76,7 +76,7 @@ def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[st
         if not sim:
             continue
         err = front_errors(saved, [i], [sim], [rec.status], saved["surfaces"], r.outputs)[0]
-        if err > r.max_error_pct:
+        if err > r.max_error_pct or r.point_criticality > 0:
             pred = {n: float(v[i]) for n, v in saved["predicted"].items()}
             own = np.array([sim[n] for n in o.objectives]) * sign
             # regression: the point's own NBI line (its predicted objectives lie on it), so that a
@@ -91,7 +91,8 @@ def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[st
     sweeps = ctx.progress(r.point_sweeps, f"{step}:point sweeps", unit="sweep")
     try:
         used = refine_points(points, o.objectives, sign, span, _hooks(ctx, step, o, surfaces, sweeps),
-                             threshold_pct=r.max_error_pct, sweeps=r.point_sweeps, model=r.point_model)
+                             threshold_pct=r.max_error_pct, sweeps=r.point_sweeps, model=r.point_model,
+                             criticality=r.point_criticality)
     finally:
         sweeps.close()
     X = np.array(saved["X"], dtype=float)

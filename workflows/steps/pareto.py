@@ -14,7 +14,8 @@ exclude_above_pct: null}``: the infill loop of docs/search.md on the front
 (:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
 threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`; ``point_model: regression``:
 their models are regressions of the simulations, :mod:`workflows.search.front_points_regression`;
-``point_radius``: their first half-width in the unit cube);
+``point_radius``: their first half-width in the unit cube; ``point_criticality`` > 0, with regression:
+every simulated front point is refined and stops on the models' criticality, not the surfaces' agreement);
 ``exclude_above_pct``: simulated points still above that RSM error are excluded (default: kept and
 flagged); ``points``: the subproblems of the rounds' fronts (default: the step's ``points``; with fewer,
 the reported front is solved again with the step's ``points`` on the reported round's surfaces and its
@@ -347,6 +348,7 @@ def front_refinement_entry(r: FrontRefinement, saved: dict[str, Any]) -> dict[st
         "point_sweeps": r.point_sweeps,
         "point_model": r.point_model,
         "point_radius": r.point_radius,
+        "point_criticality": r.point_criticality or None,
         "exclude_above_pct": r.exclude_above_pct,
         "point_refinement": saved.get("point_refinement"),
         "point_simulations": saved.get("point_simulations"),

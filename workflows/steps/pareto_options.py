@@ -76,11 +76,17 @@ class FrontRefinementSchema(StepOptions):
         = FrontRefinement.point_model
     point_radius: Annotated[real(gt=0.0, le=1.0), Expected("a number in (0, 1] (unit cube)")] \
         = FrontRefinement.point_radius
+    point_criticality: Annotated[real(ge=0.0, lt=1.0), Expected("a number in [0, 1) (0: off)")] \
+        = FrontRefinement.point_criticality
 
     @model_validator(mode="before")
     @classmethod
     def _known_options(cls, data: Any) -> Any:
         _known(data, cls)
+        if isinstance(data, Mapping) and data.get("point_criticality") and \
+                data.get("point_model", FrontRefinement.point_model) != "regression":
+            raise input_error("point_criticality", "0 unless point_model is regression",
+                              data.get("point_criticality"))
         return data
 
     @field_validator("outputs", mode="before")
@@ -97,7 +103,7 @@ class FrontRefinementSchema(StepOptions):
         per_round = verify if self.per_round is None else None if self.per_round == "all" else self.per_round
         return FrontRefinement(self.max_error_pct, self.budget, per_round, self.outputs, self.nugget,
                                self.point_sweeps, self.exclude_above_pct, self.points, self.point_model,
-                               self.point_radius)
+                               self.point_radius, self.point_criticality)
 
 
 class ParetoSchema(SearchSchema):

@@ -154,6 +154,7 @@ class FrontRefinementSummary:
     point_sweeps: int | None = omitted_if_none()
     point_model: str | None = omitted_if_none()
     point_radius: float | None = omitted_if_none()
+    point_criticality: float | None = omitted_if_none()
     exclude_above_pct: float | None = omitted_if_none()
     point_refinement: list[PointRefinementRecord] | None = omitted_if_none()
     point_simulations: int | None = omitted_if_none()

@@ -94,7 +94,8 @@ def test_criticality_is_deterministic():
     assert np.array_equal(a.x, b.x) and a.steps == b.steps
 
 
-def test_criticality_needs_the_regression_models(tmp_path):
+@pytest.mark.parametrize("bad", ["-0.1", "1.0", "'many'"])
+def test_bad_point_criticality(tmp_path, bad):
     study = tmp_path / "study.yaml"
     study.write_text("\n".join([
         "name: crit", "adapter: {name: python, config: {function: 'm:evaluate', inputs: [a, b], "
@@ -104,7 +105,7 @@ def test_criticality_needs_the_regression_models(tmp_path):
         "pipeline:", "  - {name: doe, step: doe, samples: 20, seed: 1}",
         "  - {name: rsm, step: surrogate, data: doe, method: rbf}",
         "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2],",
-        "     refine: {point_sweeps: 2, point_criticality: 0.001}}"]) + "\n", encoding="utf-8")
+        f"     refine: {{point_sweeps: 2, point_criticality: {bad}}}}}"]) + "\n", encoding="utf-8")
     (tmp_path / "m.py").write_text("def evaluate(a, b):\n    return {'f1': a, 'f2': b}\n", encoding="utf-8")
     with pytest.raises(InputError, match="pipeline.front.refine.point_criticality"):
         load_study(study)

@@ -32,10 +32,10 @@ class FrontRefinement:
     again with the step's ``points`` on the reported round's surfaces, ``workflows.steps.pareto``);
     ``point_model``: the per-point trust regions' models, ``surfaces`` or ``regression``
     (:mod:`workflows.search.front_points_regression`); ``point_radius``: their first half-width (unit
-    cube); ``point_criticality`` > 0 (regression only): every simulated front point gets a trust
-    region, stopped when the models' predicted decrease is at most this fraction of the front's span
-    (:func:`workflows.search.front_points_refine.refine_points`; 0: the points above the threshold,
-    stopped when the surfaces agree)."""
+    cube); ``point_criticality`` > 0: every simulated front point then gets a trust region on
+    regression models (after the surfaces' pass when ``point_model`` is ``surfaces``), stopped when
+    the models' predicted decrease is at most this fraction of the front's span
+    (:func:`workflows.search.front_points_refine.refine_points`; 0: none)."""
 
     max_error_pct: float = 0.5
     budget: int = 60

@@ -60,45 +60,52 @@ def _gradients(surfaces, X, names):
     return surfaces.gradient_matrix(np.asarray(X, float), list(names))
 
 
-def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[str, Any]) -> dict[str, Any]:
-    """``saved`` (the refined front) with its points above the threshold refined; adds
-    ``point_refinement`` (per point: index, converged, moved, error before and after, its steps) and
-    ``point_simulations``."""
+def _points(ctx: StepContext, step: str, o, saved: dict[str, Any], sign, span, every: bool,
+            regression: bool) -> list[PointRefinement]:
+    """The trust regions of the front's verified simulated points: those above the threshold, or
+    ``every`` one; ``regression``: the reference is the point's predicted objectives."""
     r = o.refine
     chosen = list(saved.get("verified", []))
     records = ctx.evaluate(np.asarray(saved["X"])[chosen], step=step) if chosen else []
-    sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
-    span = np.abs(np.asarray(saved["nadir"]) - np.asarray(saved["utopia"]))
-    span = np.where(span > 0, span, 1.0)
     points = []
     for i, rec in zip(chosen, records, strict=True):
         sim = simulated_outputs(rec)
         if not sim:
             continue
         err = front_errors(saved, [i], [sim], [rec.status], saved["surfaces"], r.outputs)[0]
-        if err > r.max_error_pct or r.point_criticality > 0:
+        if err > r.max_error_pct or every:
             pred = {n: float(v[i]) for n, v in saved["predicted"].items()}
             own = np.array([sim[n] for n in o.objectives]) * sign
             # regression: the point's own NBI line (its predicted objectives lie on it), so that a
             # point far above the front first descends onto its line, keeping the front's spread
-            ref = np.array([pred[n] for n in o.objectives]) * sign if r.point_model == "regression" else own
+            ref = np.array([pred[n] for n in o.objectives]) * sign if regression else own
             points.append(PointRefinement(i, np.asarray(saved["X"][i], float), pred, sim, err, ref,
                                           radius=r.point_radius, t=float(np.max((own - ref) / span))))
+    return points
+
+
+def _stage(ctx: StepContext, step: str, o, surfaces, saved: dict[str, Any], sign, span, model: str,
+           criticality: float) -> dict[str, Any]:
+    """One pass of the trust regions (``model``; ``criticality`` > 0: every simulated point, stopped
+    on the regression models' criticality) on ``saved``; its points that moved take their designs."""
+    r = o.refine
+    points = _points(ctx, step, o, saved, sign, span, criticality > 0, model == "regression")
     if not points:
-        return {**saved, "point_refinement": [], "point_simulations": 0}
+        return {**saved, "point_refinement": list(saved.get("point_refinement", [])),
+                "point_simulations": saved.get("point_simulations", 0)}
     before = {p.index: p.error_pct for p in points}
     start = {p.index: p.x.copy() for p in points}
     sweeps = ctx.progress(r.point_sweeps, f"{step}:point sweeps", unit="sweep")
     try:
         used = refine_points(points, o.objectives, sign, span, _hooks(ctx, step, o, surfaces, sweeps),
-                             threshold_pct=r.max_error_pct, sweeps=r.point_sweeps, model=r.point_model,
-                             criticality=r.point_criticality)
+                             threshold_pct=r.max_error_pct, sweeps=r.point_sweeps, model=model,
+                             criticality=criticality)
     finally:
         sweeps.close()
     X = np.array(saved["X"], dtype=float)
     F = np.array(saved["F"], dtype=float)
     predicted = {n: list(v) for n, v in saved["predicted"].items()}
-    report = []
+    report = list(saved.get("point_refinement", []))
     for p in points:
         moved = not np.array_equal(p.x, start[p.index])
         if moved:
@@ -110,9 +117,28 @@ def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[st
                        "error_before_pct": before[p.index],
                        "error_after_pct": p.error_pct if np.isfinite(p.error_pct) else None,
                        "steps": p.steps})
-    out = {**saved, "X": X, "F": F, "predicted": predicted, "point_refinement": report,
-           "point_simulations": used}
-    return _add_nondominated(ctx, o, out, sign) if r.point_model == "regression" else out
+    return {**saved, "X": X, "F": F, "predicted": predicted, "point_refinement": report,
+            "point_simulations": saved.get("point_simulations", 0) + used}
+
+
+def refine_front_points(ctx: StepContext, step: str, o, surfaces, saved: dict[str, Any]) -> dict[str, Any]:
+    """``saved`` (the refined front) with its points above the threshold refined (``point_model``);
+    with ``point_criticality`` > 0 every simulated point is then refined on regression models and
+    stopped on their criticality (after the surfaces' pass when ``point_model`` is ``surfaces``).
+    Adds ``point_refinement`` (per point and pass: index, converged, moved, error before and after,
+    its steps) and ``point_simulations``; with regression models the step's non-dominated
+    simulations join the front (:func:`_add_nondominated`)."""
+    r = o.refine
+    sign = np.array([-1.0 if s == "maximise" else 1.0 for s in o.senses])
+    span = np.abs(np.asarray(saved["nadir"]) - np.asarray(saved["utopia"]))
+    span = np.where(span > 0, span, 1.0)
+    saved = {**saved, "point_refinement": [], "point_simulations": 0}
+    if r.point_model == "surfaces" or r.point_criticality == 0:
+        saved = _stage(ctx, step, o, surfaces, saved, sign, span, r.point_model, 0.0)
+    if r.point_criticality > 0:
+        saved = _stage(ctx, step, o, surfaces, saved, sign, span, "regression", r.point_criticality)
+    regression = r.point_model == "regression" or r.point_criticality > 0
+    return _add_nondominated(ctx, o, saved, sign) if regression else saved
 
 
 def _add_nondominated(ctx, o, saved: dict[str, Any], sign: np.ndarray) -> dict[str, Any]:

@@ -14,8 +14,9 @@ exclude_above_pct: null}``: the infill loop of docs/search.md on the front
 (:mod:`workflows.search.front_refine`), then per-point trust regions on the points still above the
 threshold (``point_sweeps``: :mod:`workflows.search.front_points_refine`; ``point_model: regression``:
 their models are regressions of the simulations, :mod:`workflows.search.front_points_regression`;
-``point_radius``: their first half-width in the unit cube; ``point_criticality`` > 0, with regression:
-every simulated front point is refined and stops on the models' criticality, not the surfaces' agreement);
+``point_radius``: their first half-width in the unit cube; ``point_criticality`` > 0: then every
+simulated front point is refined on regression models and stops on their criticality, not on the
+surfaces' agreement, :mod:`workflows.steps.front_points`);
 ``exclude_above_pct``: simulated points still above that RSM error are excluded (default: kept and
 flagged); ``points``: the subproblems of the rounds' fronts (default: the step's ``points``; with fewer,
 the reported front is solved again with the step's ``points`` on the reported round's surfaces and its

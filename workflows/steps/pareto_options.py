@@ -83,10 +83,6 @@ class FrontRefinementSchema(StepOptions):
     @classmethod
     def _known_options(cls, data: Any) -> Any:
         _known(data, cls)
-        if isinstance(data, Mapping) and data.get("point_criticality") and \
-                data.get("point_model", FrontRefinement.point_model) != "regression":
-            raise input_error("point_criticality", "0 unless point_model is regression",
-                              data.get("point_criticality"))
         return data
 
     @field_validator("outputs", mode="before")

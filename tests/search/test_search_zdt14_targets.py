@@ -18,6 +18,7 @@ import json
 import numpy as np
 import pytest
 
+from tests.study_texts import python_adapter, study_text
 from workflows.cli import main
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.indicators import gd, igd
@@ -39,21 +40,16 @@ def evaluate(design):
 def study(tmp_path, kind: str):
     (tmp_path / f"{kind}_model.py").write_text(f"KIND = {kind!r}\n" + MODEL, encoding="utf-8")
     names = [f"x{i + 1}" for i in range(14)]
-    lines = [
-        f"name: {kind}-14",
-        f"adapter: {{name: python, config: {{function: '{kind}_model:evaluate', "
-        f"inputs: [{', '.join(names)}], outputs: [f1, f2]}}}}",
-        "variables:", *[f"  {n}: {{bounds: [0, 1], baseline: 0.5}}" for n in names],
-        "outputs:", "  f1: {sense: minimise}", "  f2: {sense: minimise}",
-        "pipeline:",
-        "  - {name: doe, step: doe, samples: 200, seed: 1}",
-        "  - {name: rsm, step: surrogate, data: doe, method: rbf}",
-        "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 101, verify: 101,",
-        "     refine: {budget: 84, per_round: all, points: 41}}",
-        "  - {name: front_model, step: pareto_model, pareto: front}",
-    ]
+    pipeline = (
+        "  - {name: doe, step: doe, samples: 200, seed: 1}\n"
+        "  - {name: rsm, step: surrogate, data: doe, method: rbf}\n"
+        "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 101, verify: 101,\n"
+        "     refine: {budget: 84, per_round: all, points: 41}}\n"
+        "  - {name: front_model, step: pareto_model, pareto: front}\n")
     path = tmp_path / "study.yaml"
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    path.write_text(study_text(f"{kind}-14", python_adapter(f"{kind}_model:evaluate", names, ["f1", "f2"]),
+                               dict.fromkeys(names, 0.5), pipeline, {"f1": "minimise", "f2": "minimise"}),
+                    encoding="utf-8")
     return path
 
 

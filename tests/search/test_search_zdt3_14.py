@@ -18,6 +18,7 @@ from pymoo.algorithms.moo.nsga2 import NSGA2
 from pymoo.core.problem import Problem
 from pymoo.optimize import minimize
 
+from tests.study_texts import python_adapter, study_text
 from workflows.campaign import Campaign
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.search.indicators import hypervolume, igd
@@ -59,22 +60,17 @@ class Direct(Problem):
 def study(tmp_path):
     (tmp_path / "zdt3_model.py").write_text(MODEL, encoding="utf-8")
     names = [f"x{i + 1}" for i in range(14)]
-    lines = [
-        "name: zdt3-14",
-        "adapter: {name: python, config: {function: 'zdt3_model:evaluate', "
-        f"inputs: [{', '.join(names)}], outputs: [f1, f2]}}}}",
-        "variables:", *[f"  {n}: {{bounds: [0, 1], baseline: 0.5}}" for n in names],
-        "outputs:", "  f1: {sense: minimise}", "  f2: {sense: minimise}",
-        "pipeline:",
-        "  - {name: doe, step: doe, samples: 200, seed: 1}",
-        "  - {name: rsm, step: surrogate, data: doe, method: rbf}",
-        "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 21, verify: 21,",
-        "     refine: {budget: 42, per_round: all, point_sweeps: 6, point_model: regression,",
-        "              point_radius: 1.0}}",
-        "  - {name: front_model, step: pareto_model, pareto: front}",
-    ]
+    pipeline = (
+        "  - {name: doe, step: doe, samples: 200, seed: 1}\n"
+        "  - {name: rsm, step: surrogate, data: doe, method: rbf}\n"
+        "  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 21, verify: 21,\n"
+        "     refine: {budget: 42, per_round: all, point_sweeps: 6, point_model: regression,\n"
+        "              point_radius: 1.0}}\n"
+        "  - {name: front_model, step: pareto_model, pareto: front}\n")
     path = tmp_path / "study.yaml"
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    path.write_text(study_text("zdt3-14", python_adapter("zdt3_model:evaluate", names, ["f1", "f2"]),
+                               dict.fromkeys(names, 0.5), pipeline, {"f1": "minimise", "f2": "minimise"}),
+                    encoding="utf-8")
     return path
 
 

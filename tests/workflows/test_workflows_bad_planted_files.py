@@ -9,9 +9,7 @@ a series file hung ``Campaign.load_series``; a folder or a garbage file was a tr
 
 from __future__ import annotations
 
-import contextlib
 import os
-import signal
 import sqlite3
 import stat
 from pathlib import Path
@@ -22,6 +20,7 @@ import pytest
 from simulators.atomic_file import atomic_writer, write_text_atomically
 from simulators.errors import InputError
 from tests.finished_campaign import campaign_copy, finished_campaign
+from tests.no_hang import no_hang
 from tests.study_texts import two_objective_study
 from workflows.backend_address import parse_backend
 from workflows.campaign import Campaign
@@ -45,20 +44,6 @@ def base(tmp_path_factory):
 @pytest.fixture()
 def campaign(base, tmp_path):
     return campaign_copy(base, tmp_path)
-
-
-@contextlib.contextmanager
-def no_hang(seconds: int = 30):
-    def hung(*_):
-        raise AssertionError(f"hung for {seconds} s")
-
-    previous = signal.signal(signal.SIGALRM, hung)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def _victim(tmp_path: Path, name: str) -> Path:

@@ -12,7 +12,6 @@ from __future__ import annotations
 import contextlib
 import os
 import shutil
-import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from tests.finished_campaign import campaign_copy, finished_campaign
+from tests.no_hang import no_hang
 from tests.study_texts import two_objective_study
 from workflows.cli import main
 
@@ -41,21 +41,6 @@ def base(tmp_path_factory):
 @pytest.fixture()
 def campaign(base, tmp_path):
     return campaign_copy(base, tmp_path)
-
-
-@contextlib.contextmanager
-def no_hang(seconds: int = 30):
-    """Fail (instead of blocking for ever) when the body does not return within ``seconds``."""
-    def hung(*_):
-        raise AssertionError(f"the command hung for {seconds} s")
-
-    previous = signal.signal(signal.SIGALRM, hung)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def _one_line(argv, capsys, code=2):

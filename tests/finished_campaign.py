@@ -7,6 +7,8 @@ import shutil
 import textwrap
 from pathlib import Path
 
+import pytest
+
 from workflows.pipeline import RunOptions, run_pipeline
 from workflows.study import load_study
 
@@ -26,3 +28,17 @@ def campaign_copy(base: Path, folder: Path) -> tuple[Path, Path]:
     shutil.copy(base / "study.yaml", folder / "study.yaml")
     shutil.copytree(base / "results", folder / "results")
     return folder / "study.yaml", folder / "results"
+
+
+def campaign_fixtures(label: str, study_text: str):
+    """The pytest fixtures ``base`` (the finished campaign of ``study_text``, run once per module) and
+    ``campaign`` (a fresh copy of it per test: (study, results)); assign both at module level."""
+    @pytest.fixture(scope="module")
+    def base(tmp_path_factory):
+        return finished_campaign(tmp_path_factory.mktemp(label), study_text)
+
+    @pytest.fixture()
+    def campaign(base, tmp_path):
+        return campaign_copy(base, tmp_path)
+
+    return base, campaign

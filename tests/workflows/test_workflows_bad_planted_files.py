@@ -19,7 +19,7 @@ import pytest
 
 from simulators.atomic_file import atomic_writer, write_text_atomically
 from simulators.errors import InputError
-from tests.finished_campaign import campaign_copy, finished_campaign
+from tests.finished_campaign import campaign_fixtures
 from tests.no_hang import no_hang
 from tests.study_texts import two_objective_study
 from workflows.backend_address import parse_backend
@@ -36,14 +36,7 @@ STUDY = two_objective_study("planted", """\
 VICTIM_TEXT = "a file of the user's that no study may write\n"
 
 
-@pytest.fixture(scope="module")
-def base(tmp_path_factory):
-    return finished_campaign(tmp_path_factory.mktemp("planted"), STUDY)
-
-
-@pytest.fixture()
-def campaign(base, tmp_path):
-    return campaign_copy(base, tmp_path)
+base, campaign = campaign_fixtures("planted", STUDY)
 
 
 def _victim(tmp_path: Path, name: str) -> Path:

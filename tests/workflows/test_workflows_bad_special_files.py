@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.finished_campaign import campaign_copy, finished_campaign
+from tests.finished_campaign import campaign_fixtures
 from tests.no_hang import no_hang
 from tests.study_texts import two_objective_study
 from workflows.cli import main
@@ -33,14 +33,7 @@ STUDY = two_objective_study("special", """\
 REPO = Path(__file__).resolve().parents[2]
 
 
-@pytest.fixture(scope="module")
-def base(tmp_path_factory):
-    return finished_campaign(tmp_path_factory.mktemp("special"), STUDY)
-
-
-@pytest.fixture()
-def campaign(base, tmp_path):
-    return campaign_copy(base, tmp_path)
+base, campaign = campaign_fixtures("special", STUDY)
 
 
 def _one_line(argv, capsys, code=2):

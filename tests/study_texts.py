@@ -73,3 +73,15 @@ def study_text(name: str, adapter: str, variables: dict[str, float | None], pipe
         lines += [f"  {out}: {spec if spec.startswith('{') else f'{{sense: {spec}}}'}"
                   for out, spec in outputs.items()]
     return "\n".join(lines) + "\n" + extra + "pipeline:\n" + pipeline
+
+
+def small_front_study(name: str, samples: int, seed: int) -> str:
+    """ZDT1 on three variables with a small finished-front pipeline (DOE, RBF, a 4-point NBI front with
+    nothing verified, its Pareto model): a quick campaign with every step kind's artifacts."""
+    return two_objective_study(name, f"""\
+  - {{name: doe, step: doe, samples: {samples}, seed: {seed}}}
+  - {{name: rsm, step: surrogate, data: doe, method: rbf}}
+  - {{name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 4, verify: 0, restarts: 0,
+     anchors_from_optima: false}}
+  - {{name: front_model, step: pareto_model, pareto: front}}
+""")

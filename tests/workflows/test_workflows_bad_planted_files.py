@@ -21,18 +21,13 @@ from simulators.atomic_file import atomic_writer, write_text_atomically
 from simulators.errors import InputError
 from tests.finished_campaign import campaign_fixtures
 from tests.no_hang import no_hang
-from tests.study_texts import two_objective_study
+from tests.study_texts import small_front_study
 from workflows.backend_address import parse_backend
 from workflows.campaign import Campaign
 from workflows.cli import main
 
-STUDY = two_objective_study("planted", """\
-  - {name: doe, step: doe, samples: 10, seed: 3}
-  - {name: rsm, step: surrogate, data: doe, method: rbf}
-  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 4, verify: 0, restarts: 0,
-     anchors_from_optima: false}
-  - {name: front_model, step: pareto_model, pareto: front}
-""")
+STUDY = small_front_study("planted", 10, 3)
+
 VICTIM_TEXT = "a file of the user's that no study may write\n"
 
 

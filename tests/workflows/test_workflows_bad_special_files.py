@@ -20,16 +20,11 @@ import pytest
 
 from tests.finished_campaign import campaign_fixtures
 from tests.no_hang import no_hang
-from tests.study_texts import two_objective_study
+from tests.study_texts import small_front_study
 from workflows.cli import main
 
-STUDY = two_objective_study("special", """\
-  - {name: doe, step: doe, samples: 12, seed: 4}
-  - {name: rsm, step: surrogate, data: doe, method: rbf}
-  - {name: front, step: pareto, surrogate: rsm, objectives: [f1, f2], points: 4, verify: 0, restarts: 0,
-     anchors_from_optima: false}
-  - {name: front_model, step: pareto_model, pareto: front}
-""")
+STUDY = small_front_study("special", 12, 4)
+
 REPO = Path(__file__).resolve().parents[2]
 
 

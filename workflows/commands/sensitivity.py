@@ -15,27 +15,20 @@ import json
 from typing import Any
 
 from simulators.errors import InputError
-from workflows.cli_options import (
-    add_results_argument,
-    add_study_argument,
-    cpu_count,
-    jobs_option,
-    load,
-    writable_results_dir,
-)
+from workflows import cli_options as opts
 from workflows.sensitivity.options import METHODS, SensitivityOptions
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("sensitivity", help="Sobol' indices on the surfaces or Morris screening")
-    add_study_argument(parser)
+    opts.add_study_argument(parser)
     parser.add_argument("--method", choices=METHODS, default=None, help="sobol or morris (default: the "
                         "study's sensitivity steps, else sobol)")
     parser.add_argument("--jobs", default=None, metavar="N",
                         help="worker processes for Morris (default 2, at most the CPU count)")
     parser.add_argument("--allow-oversubscribe", action="store_true", help="allow --jobs above the CPU count")
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
-    add_results_argument(parser)
+    opts.add_results_argument(parser)
     parser.set_defaults(func=main)
 
 
@@ -66,9 +59,10 @@ def main(args: argparse.Namespace) -> int:
 
     # capped as `study run`'s (--jobs 100000 started that many Morris workers); the folder is checked
     # writable before anything is computed (the results go into its summary.json)
-    jobs = min(2, cpu_count()) if args.jobs is None else jobs_option(args.jobs, args.allow_oversubscribe)
-    study = load(args)
-    folder = writable_results_dir(args, study)
+    jobs = (min(2, opts.cpu_count()) if args.jobs is None
+            else opts.jobs_option(args.jobs, args.allow_oversubscribe))
+    study = opts.load(args)
+    folder = opts.writable_results_dir(args, study)
     summary = read_study_summary(folder, study.name)    # another study's summary: refused, kept
     if not summary:
         summary = {"study": study.name, "file": str(study.file), "steps": {}}

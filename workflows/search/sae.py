@@ -16,10 +16,19 @@ thesis' setting).
 Beyond the thesis: ``restarts`` re-runs the strategy after convergence from a fresh random population
 with a doubled ``lambda`` (the IPOP restart rule of Auger & Hansen, CEC 2005), keeping the best design
 found; it helps on strongly multimodal functions such as Rastrigin, where one run stalls.
+
+``stall_generations`` (None: off, the thesis' rule alone) adds pymoo's default single-objective
+stagnation termination (``DefaultSingleObjectiveTermination``: ``ftol`` 1e-6, ``cvtol`` 1e-8,
+``period`` 30; Blank & Deb, "pymoo: Multi-objective optimization in Python", IEEE Access 8, 2020):
+a run also ends when, in each of its last ``stall_generations`` generations, its best feasible
+objective improved by at most ``ftol`` (absolute), or, while no member has been feasible, its least
+constraint violation by at most ``cvtol``. A run whose step lengths do not shrink (a thin feasible
+set the comma selection keeps losing) then ends when it stops improving instead of at ``max_evals``.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -67,6 +76,16 @@ def _centres(parents: np.ndarray, picks: np.ndarray) -> np.ndarray:
     return parents[picks.T].sum(axis=0) / picks.shape[1]
 
 
+def _improvement(prev: tuple[float, float], cur: tuple[float, float], ftol: float,
+                 cvtol: float) -> bool:
+    """Whether a run's best (violation, objective) moved from ``prev`` to ``cur`` by more than the
+    stagnation tolerances (pymoo: ``ftol`` on the best feasible objective, ``cvtol`` on the least
+    violation while nothing is feasible; becoming feasible is an improvement)."""
+    if cur[0] <= 0.0:
+        return prev[0] > 0.0 or prev[1] - cur[1] > ftol
+    return prev[0] - cur[0] > cvtol
+
+
 def _rank_key(f: np.ndarray, cv: np.ndarray) -> np.ndarray:
     """Order: feasible by objective, then infeasible by violation."""
     return np.lexsort((f, cv))
@@ -88,6 +107,9 @@ class SAE:
         max_evals: int = 200_000,
         restarts: int = 2,
         seed: int | None = None,
+        stall_generations: int | None = None,
+        ftol: float = 1e-6,
+        cvtol: float = 1e-8,
     ) -> None:
         self.pop_size = pop_size
         self.mu = mu
@@ -97,6 +119,14 @@ class SAE:
         self.max_evals = max_evals
         self.restarts = restarts
         self.seed = seed
+        self.stall_generations = stall_generations
+        self.ftol = ftol
+        self.cvtol = cvtol
+
+    def _stalled(self, moves: deque[bool]) -> bool:
+        """pymoo's stagnation test: ``stall_generations`` generations, none an improvement."""
+        return (self.stall_generations is not None and len(moves) == self.stall_generations
+                and not any(moves))
 
     def minimize(self, problem: Problem, x0: np.ndarray | None = None,
                  progress: Callable[[int], object] | None = None) -> SAEResult:
@@ -129,6 +159,7 @@ class SAE:
                 best_u, best_f, best_cv, best_g = parents[0].copy(), float(p_f[0]), float(p_cv[0]), p_g[0]
             run_u, run_key = parents[0].copy(), (p_cv[0], p_f[0])
             run_converged = False
+            moves: deque[bool] = deque(maxlen=self.stall_generations or 1)
             for gen in range(self.max_generations):
                 picks = rng.integers(0, mu, size=(lam, mu))                        # z_j(1, mu), Eq. 7.2
                 centre = _centres(parents, picks)
@@ -144,8 +175,10 @@ class SAE:
                 p_f, p_cv, p_g = f[order], cv[order], g[order]
                 if (p_cv[0], p_f[0]) < (best_cv, best_f):
                     best_u, best_f, best_cv, best_g = parents[0].copy(), float(p_f[0]), float(p_cv[0]), p_g[0]
+                before = run_key
                 if (p_cv[0], p_f[0]) < run_key:
                     run_u, run_key = parents[0].copy(), (p_cv[0], p_f[0])
+                moves.append(_improvement(before, run_key, self.ftol, self.cvtol))
                 step = float(p_delta.mean())
                 history.append(SAEGeneration(run, gen, n_evals, best_f, float(p_f[0]), step))
                 n_gen_total += 1
@@ -154,7 +187,7 @@ class SAE:
                 if step < self.tol:
                     run_converged = True
                     break
-                if n_evals >= self.max_evals:
+                if n_evals >= self.max_evals or self._stalled(moves):
                     break
             converged = converged or run_converged
             run_best.append(problem.from_unit(run_u))

@@ -6,6 +6,7 @@ depends on incidental choices of the search, not on the designer's question."""
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -21,6 +22,12 @@ from workflows.search.surface_problem import OutputConstraint, surface_problem
 #: percent of the objective's training range: the floor of the default tolerance (an objective whose
 #: surface reproduces its data exactly still needs a slack SLSQP can work with)
 SEARCH_POLISH_PCT = 0.1
+
+#: the global polish's SAE also stops a run that has not improved in this many generations (pymoo's
+#: default single-objective stagnation period, :class:`workflows.search.sae.SAE`): the feasible set
+#: of ``objective <= limit`` is a thin band where the step lengths need not shrink (police epnl_opt:
+#: a restart ran 609 generations of 300 to the 200 000-evaluation cap without improving)
+POLISH_STALL_GENERATIONS = 30
 
 
 @dataclass(frozen=True)
@@ -123,6 +130,15 @@ def tie_problem(problem: Problem, scale: np.ndarray, limit: float) -> Problem:
                    gradients=gradients if problem.gradients is not None else None)
 
 
+def _with_stall(sae: SAE) -> SAE:
+    """``sae`` with the stagnation termination (``POLISH_STALL_GENERATIONS``) unless it sets one."""
+    if sae.stall_generations is not None:
+        return sae
+    out = copy.copy(sae)
+    out.stall_generations = POLISH_STALL_GENERATIONS
+    return out
+
+
 def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str, tie: TieBreak,
                               constraints: Sequence[OutputConstraint], x0: np.ndarray, tol: float,
                               sae: SAE, proximal: Proximal | None = None) -> PolishResult:
@@ -150,7 +166,7 @@ def global_polish_on_surfaces(surfaces, lower, upper, objective: str, sense: str
     local = (polish_on_surfaces(surfaces, lower, upper, objective, sense, tie, constraints, x0, tol=inner,
                                 proximal=proximal)
              if inner > 0 else PolishResult(x0, x0, float(tol), None, ()))
-    found = hybrid_minimize(lex, sae=sae, x0=x0)
+    found = hybrid_minimize(lex, sae=_with_stall(sae), x0=x0)
 
     def merit(x):   # the tie-break sum where within the limit (1e-6 of the range), else inf
         g = cons(x[None])[0]

@@ -75,7 +75,7 @@ class OptimiseStep(Step):
     lexicographic optimum (tie-break), verified too."""
 
     kind = "optimise"
-    version = "11"  # 11: least-change polish steps, infill after failures; 10: restoration ratio
+    version = "12"  # 12: stagnation stop of the global polish's SAE; 11: least-change polish steps
     upstream = ("search.surrogate",)
     artifact_shape = {"iterations": list, "search": dict, "history": dict}
     options_schema = OptimiseSchema
